@@ -755,6 +755,64 @@ TEST_CASE("clip_triangle: huge triangles clip to polygons inside their projectio
     }
 }
 
+TEST_CASE("exact_plane_intersection: the corner of two planes on triangles of mixed scale lies on both, inside the triangle") {
+    // Vertices of sizes 1e-20 .. 1e38 (w = 0 among them, points at
+    // infinity), planes of the clip volume: where the corner exists, it is
+    // on both planes to a rounding of its own size and is the combination
+    // of the vertices its barycentric coordinates say.
+    const std::uint64_t seed = 0x5eed0c01;
+    Rng rng(seed);
+    const ClipVolume vol = scanrast::clip_volume(0, 0, 40, 30);
+    int found = 0;
+    for (int i = 0; i < 20000; ++i) {
+        std::array<glm::vec4, 3> t;
+        for (auto& v : t) {
+            const double scale = std::pow(10.0, rng.uniform(-20, 38));
+            v = glm::vec4(float(rng.uniform(-1, 1) * scale), float(rng.uniform(-1, 1) * scale),
+                          float(rng.uniform(-1, 1) * scale), rng.uniform(0, 1) < 0.2 ? 0.0f : float(rng.uniform(-0.2, 1) * scale));
+        }
+        const int k = int(rng.uniform(0, 7)), p = (k + 1 + int(rng.uniform(0, 6))) % 7;
+        glm::dvec4 q;
+        glm::dvec3 c;
+        if (!scanrast::detail::exact_plane_intersection(vol.planes[std::size_t(k)], vol.planes[std::size_t(p)], t, q, c))
+            continue;
+        ++found;
+        INFO("seed " << seed << " case " << i << ", planes " << k << " and " << p);
+        const double size = max_abs(q);
+        const double slack = 1e-12 * size + 1e-300;
+        CHECK(std::abs(vol.planes[std::size_t(k)].distance(q)) <= 4 * slack);
+        CHECK(std::abs(vol.planes[std::size_t(p)].distance(q)) <= 4 * slack);
+        CHECK(c.x >= 0.0);
+        CHECK(c.y >= 0.0);
+        CHECK(c.z >= 0.0);
+        CHECK(std::abs(c.x + c.y + c.z - 1.0) < 1e-12);
+        // The combination in long double is good to its size where it does not cancel.
+        for (int a = 0; a < 4; ++a) {
+            const long double r = (long double)c.x * t[0][a] + (long double)c.y * t[1][a] + (long double)c.z * t[2][a];
+            const long double bound = 1e-15L * ((long double)c.x * std::abs(t[0][a]) + (long double)c.y * std::abs(t[1][a]) +
+                                                (long double)c.z * std::abs(t[2][a]));
+            CHECK(std::abs((long double)q[a] - r) <= 4 * bound + 1e-15L * size);
+        }
+    }
+    CHECK(found > 1000);
+}
+
+TEST_CASE("fan_pieces: a fan piece folded over the others by snapping is left out") {
+    // A quad v0..v3, counter-clockwise, whose vertex 3 snapping moved past
+    // the diagonal v0 v2: piece (0, 2, 3) turns clockwise and lies over
+    // piece (0, 1, 2).
+    const std::int64_t x[4] = {0, 2560, 2560, 1300}, y[4] = {0, 0, 2560, 1270};
+    CHECK(scanrast::fan_pieces(x, y, 4) == 0b01u);
+    // Mirrored (clockwise overall): the same piece is the fold.
+    const std::int64_t my[4] = {0, 0, -2560, -1270};
+    CHECK(scanrast::fan_pieces(x, my, 4) == 0b01u);
+    // Convex: every piece; a zero-area piece never.
+    const std::int64_t cx[5] = {0, 2560, 2560, 1280, 0}, cy[5] = {0, 0, 2560, 2560, 2560};
+    CHECK(scanrast::fan_pieces(cx, cy, 5) == 0b111u);
+    const std::int64_t zx[4] = {0, 2560, 5120, 0}, zy[4] = {0, 0, 0, 2560};
+    CHECK(scanrast::fan_pieces(zx, zy, 4) == 0b10u);
+}
+
 TEST_CASE("clip_triangle: a triangle crossing near, far and all four guard planes stays within max_clip_vertices") {
     // In coordinates (u, v) normalised to the guard band ([-1, 1]^2), the
     // near and far planes are u + v = -1.5 and u + v = 1.5 (z = (u + v) / 1.5,

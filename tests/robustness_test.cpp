@@ -458,9 +458,7 @@ TEST_CASE("robustness: half planes with vertices at +-FLT_MAX cover exactly thei
     }
 }
 
-// Open: the library does not yet do this (see the project's robustness issue); the case runs
-// and reports, without failing the suite, until it is fixed.
-TEST_CASE("robustness: two vertices at infinity (w = +-0) and one at w = 1e38 cover their analytic region once" * doctest::may_fail()) {
+TEST_CASE("robustness: two vertices at infinity (w = +-0) and one at w = 1e38 cover their analytic region once") {
     // Found by fuzz_raw_pipeline. B = (0, 0, 0, 1e38) is the NDC origin;
     // A = (-1e-20, -1e8, 0, 0) and C = (1e38, 1e38, 1e38, 0) are points at
     // infinity in the directions (0, -1) and (1, 1). The triangle's points
@@ -510,9 +508,7 @@ TEST_CASE("robustness: two vertices at infinity (w = +-0) and one at w = 1e38 co
 // A single triangle never covers a pixel twice
 // ---------------------------------------------------------------------------
 
-// Open: the library does not yet do this (see the project's robustness issue); the case runs
-// and reports, without failing the suite, until it is fixed.
-TEST_CASE("robustness: a thin triangle crossing the near and far planes covers each pixel at most once" * doctest::may_fail()) {
+TEST_CASE("robustness: a thin triangle crossing the near and far planes covers each pixel at most once") {
     // Found by fuzz_nice_fan. The triangle is a sliver along the diagonal of
     // its viewport with one vertex beyond the far plane and two in front of
     // the near plane; clipped, it is a thin quadrilateral, which snapping to
@@ -677,9 +673,7 @@ TEST_CASE("robustness: NaN, infinite and zero normals are lit by emission and am
                 }
 }
 
-// Open: the library does not yet do this (see the project's robustness issue); the case runs
-// and reports, without failing the suite, until it is fixed.
-TEST_CASE("robustness: a singular model matrix (no normal matrix) gives the ambient colour; tiny normals are lit" * doctest::may_fail()) {
+TEST_CASE("robustness: a singular model matrix (no normal matrix) gives the ambient colour; tiny normals are lit") {
     scanrast::Material mat;
     mat.ambient = {0.5f, 0.5f, 0.5f};
     mat.diffuse = {0.7f, 0.7f, 0.7f};
@@ -724,12 +718,10 @@ TEST_CASE("robustness: a singular model matrix (no normal matrix) gives the ambi
 // huge finite ones must give the same colours on both paths
 // ---------------------------------------------------------------------------
 
-// Open: the library does not yet do this (see the project's robustness issue); the case runs
-// and reports, without failing the suite, until it is fixed.
-TEST_CASE("robustness: huge finite light and material values: no NaN, the fast path agrees with the reference" * doctest::may_fail()) {
+TEST_CASE("robustness: huge finite light and material values: no NaN, the fast path agrees with the reference") {
     // kd Id = 3e38 x 3e38 overflows to infinity. Where l.n <= 0 the
     // reference adds no diffuse term (the vertex keeps its ambient colour);
-    // the fast path multiplies infinity by max(l.n, 0) = 0, and the NaN
+    // the fast path multiplied infinity by max(l.n, 0) = 0, and the NaN
     // made the colour 0 (black) on the back-lit vertices.
     Mesh m = scanrast::quad({-3, -3, -2}, {3, -3, -2}, {3, 3, -2}, {-3, 3, -2});
     m.normals = {{0, 0, 1}, {0, 0, -1}, {0, 0, 1}, {0, 0, -1}};
@@ -821,9 +813,7 @@ TEST_CASE("robustness: the 9-vertex clip (near, far and all four guard planes) c
 // The clipper on its own: findings of fuzz_clipper
 // ---------------------------------------------------------------------------
 
-// Open with clang (which fuses multiply-adds by default): see the project's robustness issue; the
-// case runs and reports, without failing the suite, until it is fixed.
-TEST_CASE("robustness: clip_triangle keeps every vertex inside the clip volume when an edge runs along two planes" * doctest::may_fail()) {
+TEST_CASE("robustness: clip_triangle keeps every vertex inside the clip volume when an edge runs along two planes") {
     // Found by fuzz_clipper. The triangle lies in the plane x = y, and with
     // this viewport the left and bottom guard planes have the same bound, so
     // a polygon edge along the left plane lies on the bottom plane too.
@@ -874,9 +864,7 @@ ClipOfTransformed clip_transformed(const scanrast::ClipVolume& vol, const glm::m
 
 }  // namespace
 
-// Open: the library does not yet do this (see the project's robustness issue); the case runs
-// and reports, without failing the suite, until it is fixed.
-TEST_CASE("robustness: a clip position is a float wherever it is used, so both paths clip it alike" * doctest::may_fail()) {
+TEST_CASE("robustness: a clip position is a float wherever it is used, so both paths clip it alike") {
     // Found by fuzz_mesh (the Stats of the paths differed: "degenerate" on the
     // reference, "outside" on the fast path). With GCC 12 at -O3 (its SLP
     // vectorizer) the float rounding at the end of transform_point was lost

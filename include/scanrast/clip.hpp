@@ -118,13 +118,16 @@ inline constexpr std::uint32_t clip_planes_mask = (1u << clip_plane_count) - 1u;
 // made it, so that setup projects input vertices exactly as it does for
 // triangles that needed no clipping (their window positions, and so shared
 // edges, are then the same whichever neighbour was clipped). `on_edge` has
-// bit e set where the vertex lies on input edge e (from vertex e to e + 1).
+// bit e set where the vertex lies on input edge e (from vertex e to e + 1),
+// `on_plane` bit i where clipping put it on clip plane i: an edge of the
+// polygon lies on the input edge or the plane its two ends share.
 struct ClipPolygon {
     std::array<ClipVertex, max_clip_vertices> vertices;
     std::array<glm::dvec4, max_clip_vertices> positions;
     std::array<int, max_clip_vertices> source;
     std::array<std::uint8_t, max_clip_vertices> on_edge;
-    std::array<glm::vec4, 3> input;  // the input positions
+    std::array<std::uint8_t, max_clip_vertices> on_plane;
+    std::array<ClipVertex, 3> input;  // the input triangle
     int count = 0;
 };
 
@@ -136,6 +139,21 @@ inline Expansion<8> exact_distance(const ClipPlane& plane, const glm::vec4& p) n
         if (plane.normal[c] != 0.0) d.add_product(plane.normal[c], double(p[c]));
     if (plane.offset != 0.0) d.add(plane.offset);
     return d;
+}
+
+template <std::size_t N, std::size_t A, std::size_t B>
+Expansion<N> product(const Expansion<A>& a, const Expansion<B>& b) noexcept {
+    Expansion<N> r;
+    for (std::size_t i = 0; i < a.count; ++i)
+        for (std::size_t j = 0; j < b.count; ++j) r.add_product(a.terms[i], b.terms[j]);
+    return r;
+}
+template <std::size_t N, std::size_t A, std::size_t B>
+Expansion<N> difference(const Expansion<A>& a, const Expansion<B>& b) noexcept {
+    Expansion<N> r;
+    for (std::size_t i = 0; i < a.count; ++i) r.add(a.terms[i]);
+    for (std::size_t i = 0; i < b.count; ++i) r.add(-b.terms[i]);
+    return r;
 }
 
 // Where input edge (a, b) meets the plane: (d_b a - d_a b) / (d_b - d_a),
@@ -164,40 +182,82 @@ inline glm::dvec4 exact_edge_intersection(const ClipPlane& plane, glm::vec4 a, g
     }
     return p;
 }
+
+// Where the line along which plane k cuts the triangle (a point of the
+// polygon's edge along k) crosses plane p, exactly. A point of the triangle
+// in 4D is sum c_i P_i with barycentric coordinates c summing to 1, and a
+// plane's distance there is sum c_i d(P_i): so with D_k and D_p the planes'
+// distances at the input vertices, c is D_k x D_p normalised to sum 1 (the
+// only point of the triangle's plane on both). Sums and products are exact
+// (expansions), so points of very different size (near w = 0, "at
+// infinity", beside w = 1e38) meet without cancellation. False where the
+// planes cut the triangle along one line, in parallel, or outside it: the
+// caller interpolates instead.
+inline bool exact_plane_intersection(const ClipPlane& k, const ClipPlane& p, const std::array<glm::vec4, 3>& in,
+                                     glm::dvec4& point, glm::dvec3& bary) noexcept {
+    std::array<Expansion<8>, 3> dk, dp;
+    for (std::size_t i = 0; i < 3; ++i) dk[i] = exact_distance(k, in[i]), dp[i] = exact_distance(p, in[i]);
+    std::array<Expansion<32>, 3> c;
+    Expansion<32> sum;
+    for (std::size_t i = 0; i < 3; ++i) {
+        const std::size_t j = (i + 1) % 3, l = (i + 2) % 3;
+        c[i] = difference<32>(product<32>(dk[j], dp[l]), product<32>(dk[l], dp[j]));
+        for (std::size_t t = 0; t < c[i].count; ++t) sum.add(c[i].terms[t]);
+    }
+    const double s = sum.value();
+    if (!(s != 0.0) || !std::isfinite(s)) return false;
+    for (std::size_t i = 0; i < 3; ++i) {
+        bary[int(i)] = c[i].value() / s;
+        if (!(bary[int(i)] >= 0.0)) return false;
+    }
+    for (int a = 0; a < 4; ++a) {
+        Expansion<32> num;
+        for (std::size_t i = 0; i < 3; ++i)
+            for (std::size_t t = 0; t < c[i].count; ++t) num.add_product(c[i].terms[t], double(in[i][a]));
+        point[a] = num.value() / s;
+    }
+    return all_finite(point);
+}
 }  // namespace detail
 
 // The intersection of edge (inside, outside) with a plane. On an input edge
-// it is computed exactly from that edge's input endpoints (see above);
-// elsewhere (along an earlier clip plane) by interpolating from the inside
-// vertex, so that an edge shared by two triangles clips to the same point
-// from both sides. Either way it is then put exactly onto the plane, so
-// rounding cannot leave it on the wrong side (at w <= 0, say).
+// it is computed exactly from that edge's input endpoints (see above), so an
+// edge shared by two triangles clips to the same point from both sides;
+// along an earlier clip plane, exactly as the point of the triangle on both
+// planes. Only where neither applies (rounding made the two ends share no
+// line, or the planes cut the triangle along the same line) is the edge
+// interpolated, a + t (b - a) with t = d_in / (d_in - d_out) in [0, 1].
+// Either way the point is then put exactly onto the plane, so rounding
+// cannot leave it on the wrong side (at w <= 0, say).
 inline void clip_intersection(const ClipPlane& plane, int plane_index, const ClipPolygon& in, int i_in, double d_in,
-                              int i_out, double d_out, ClipPolygon& out) noexcept {
-    const double t = d_in / (d_in - d_out);
-    const glm::dvec4 a = in.positions[std::size_t(i_in)], b = in.positions[std::size_t(i_out)];
-    const auto edge = std::uint8_t(in.on_edge[std::size_t(i_in)] & in.on_edge[std::size_t(i_out)]);
+                              int i_out, double d_out, ClipPolygon& out, const ClipVolume& volume) noexcept {
+    const double t = std::clamp(d_in / (d_in - d_out), 0.0, 1.0);
+    const std::size_t ia = std::size_t(i_in), ib = std::size_t(i_out);
+    const glm::dvec4 a = in.positions[ia], b = in.positions[ib];
+    const auto edge = std::uint8_t(in.on_edge[ia] & in.on_edge[ib]);
+    const auto planes = std::uint8_t(in.on_plane[ia] & in.on_plane[ib] & ~(1u << plane_index));
     glm::dvec4 p = a + t * (b - a);
-    if (edge == 0) {
-        // Along an earlier clip plane: interpolate between the two points
-        // scaled to unit size (a positive scale keeps a homogeneous point's
-        // projection), then give the result the interpolated w. Points of
-        // very different size (one near w = 0, "at infinity") then meet
-        // without cancellation.
-        const auto unit = [](glm::dvec4 q) {
-            const double m = std::max({std::abs(q.x), std::abs(q.y), std::abs(q.z), std::abs(q.w)});
-            return m > 0.0 ? q / m : q;
-        };
-        const glm::dvec4 ua = unit(a), ub = unit(b);
-        const double da = plane.distance(ua), db = plane.distance(ub);
-        const glm::dvec4 q = ua + (da / (da - db)) * (ub - ua);
-        const double w = std::max(p.w, min_clip_w);
-        if (q.w > 0.0 && std::isfinite(w / q.w)) p = q * (w / q.w);
-    } else {
+    const std::size_t k = std::size_t(out.count++);
+    out.vertices[k] = lerp(in.vertices[ia], in.vertices[ib], float(t));
+    const std::array<glm::vec4, 3> corners = {in.input[0].position, in.input[1].position, in.input[2].position};
+    if (edge != 0) {
         const int e = (edge & 1) ? 0 : (edge & 2) ? 1 : 2;
-        const glm::dvec4 q = detail::exact_edge_intersection(plane, in.input[std::size_t(e)],
-                                                             in.input[std::size_t((e + 1) % 3)]);
+        const glm::dvec4 q = detail::exact_edge_intersection(plane, corners[std::size_t(e)], corners[std::size_t((e + 1) % 3)]);
         if (detail::all_finite(q)) p = q;
+    } else if (planes != 0) {
+        int along = 0;
+        while (!(planes & (1u << along))) ++along;
+        glm::dvec4 q;
+        glm::dvec3 c;
+        if (detail::exact_plane_intersection(volume.planes[std::size_t(along)], plane, corners, q, c)) {
+            p = q;
+            // The attributes at the same barycentric coordinates.
+            const ClipVertex &u = in.input[0], &v = in.input[1], &w = in.input[2];
+            const float c0 = float(c.x), c1 = float(c.y), c2 = float(c.z);
+            out.vertices[k].colour = c0 * u.colour + c1 * v.colour + c2 * w.colour;
+            out.vertices[k].eye_position = c0 * u.eye_position + c1 * v.eye_position + c2 * w.eye_position;
+            out.vertices[k].eye_normal = c0 * u.eye_normal + c1 * v.eye_normal + c2 * w.eye_normal;
+        }
     }
     // Every point of the polygon has w >= min_clip_w once that plane has
     // clipped it (and before, if no vertex was below), so an intersection
@@ -210,16 +270,16 @@ inline void clip_intersection(const ClipPlane& plane, int plane_index, const Cli
         case 3: case 4: p.x = -plane.normal.w / plane.normal.x * p.w; break;  // x = left w, x = right w
         default: p.y = -plane.normal.w / plane.normal.y * p.w; break;         // y = bottom w, y = top w
     }
-    const std::size_t k = std::size_t(out.count++);
-    out.vertices[k] = lerp(in.vertices[std::size_t(i_in)], in.vertices[std::size_t(i_out)], float(t));
     out.vertices[k].position = glm::vec4(p);
     out.positions[k] = p;
     out.source[k] = -1;
     out.on_edge[k] = edge;
+    out.on_plane[k] = std::uint8_t(planes | (1u << plane_index));
 }
 
 // Sutherland-Hodgman: clips the polygon against one plane.
-inline void clip_against(const ClipPlane& plane, int plane_index, ClipPolygon& poly) noexcept {
+inline void clip_against(const ClipVolume& volume, int plane_index, ClipPolygon& poly) noexcept {
+    const ClipPlane& plane = volume.planes[std::size_t(plane_index)];
     ClipPolygon out;
     out.input = poly.input;
     for (int i = 0; i < poly.count; ++i) {
@@ -230,9 +290,9 @@ inline void clip_against(const ClipPlane& plane, int plane_index, ClipPolygon& p
         // The count checks only matter for polygons made non-convex by rounding.
         if (cur_in != next_in && out.count < max_clip_vertices) {
             if (cur_in)
-                clip_intersection(plane, plane_index, poly, i, dc, j, dn, out);
+                clip_intersection(plane, plane_index, poly, i, dc, j, dn, out, volume);
             else
-                clip_intersection(plane, plane_index, poly, j, dn, i, dc, out);
+                clip_intersection(plane, plane_index, poly, j, dn, i, dc, out, volume);
         }
         if (next_in && out.count < max_clip_vertices) {
             const std::size_t k = std::size_t(out.count++);
@@ -240,6 +300,7 @@ inline void clip_against(const ClipPlane& plane, int plane_index, ClipPolygon& p
             out.positions[k] = poly.positions[std::size_t(j)];
             out.source[k] = poly.source[std::size_t(j)];
             out.on_edge[k] = poly.on_edge[std::size_t(j)];
+            out.on_plane[k] = poly.on_plane[std::size_t(j)];
         }
     }
     poly = out;
@@ -257,11 +318,12 @@ inline ClipPolygon clip_triangle(const ClipVolume& v, const ClipVertex& a, const
         poly.positions[std::size_t(i)] = glm::dvec4(in[i]->position);
         poly.source[std::size_t(i)] = i;
         poly.on_edge[std::size_t(i)] = std::uint8_t((1u << i) | (1u << ((i + 2) % 3)));
-        poly.input[std::size_t(i)] = in[i]->position;
+        poly.on_plane[std::size_t(i)] = 0;
+        poly.input[std::size_t(i)] = *in[i];
     }
     poly.count = 3;
     for (int i = 0; i < clip_plane_count && poly.count >= 3; ++i)
-        if (planes_mask & (1u << i)) clip_against(v.planes[std::size_t(i)], i, poly);
+        if (planes_mask & (1u << i)) clip_against(v, i, poly);
     if (poly.count < 3) poly.count = 0;
     return poly;
 }

@@ -20,6 +20,7 @@
 // specular light: the colour is emission plus the ambient terms.
 
 #include <cmath>
+#include <limits>
 #include <span>
 
 #include <glm/glm.hpp>
@@ -47,6 +48,14 @@ struct LightTerms {
     glm::vec3 specular{0.0f};
     glm::vec3 sum() const noexcept { return ambient + diffuse + specular; }
 };
+
+// A material coefficient times a light's (ka Ia, kd Id, ks Is), kept finite:
+// two huge finite values give the largest float instead of infinity, so a
+// term whose factor is 0 (unlit, outside a spot cone) is 0, not inf x 0 = NaN.
+inline glm::vec3 coefficient(glm::vec3 material, glm::vec3 light) noexcept {
+    const float big = std::numeric_limits<float>::max();
+    return glm::clamp(material * light, glm::vec3(-big), glm::vec3(big));
+}
 
 // Lambert's cosine law: the diffuse factor max(l.n, 0).
 inline float lambert(glm::vec3 n, glm::vec3 l) noexcept { return glm::max(glm::dot(l, n), 0.0f); }
@@ -97,15 +106,15 @@ inline float distance_attenuation(const Light& light, float distance) noexcept {
 // The lecture's Phong model for one light; p and n in eye space, n unit or zero.
 inline LightTerms phong_terms(const Light& light, const Material& m, glm::vec3 p, glm::vec3 n) noexcept {
     LightTerms t;
-    t.ambient = m.ambient * light.ambient;
+    t.ambient = coefficient(m.ambient, light.ambient);
     const LightDirection ld = light_direction(light, p);
     const float l_dot_n = glm::dot(ld.l, n);
     if (!(l_dot_n > 0.0f)) return t;
     const float k = distance_attenuation(light, ld.distance) * spot_factor(light, ld.l);
     const glm::vec3 v = view_direction(p);
     const glm::vec3 r = mirror_direction(ld.l, n);
-    t.diffuse = k * m.diffuse * light.diffuse * l_dot_n;
-    t.specular = k * m.specular * light.specular * std::pow(glm::max(glm::dot(v, r), 0.0f), m.shininess);
+    t.diffuse = (l_dot_n * k) * coefficient(m.diffuse, light.diffuse);
+    t.specular = (std::pow(glm::max(glm::dot(v, r), 0.0f), m.shininess) * k) * coefficient(m.specular, light.specular);
     return t;
 }
 
@@ -114,12 +123,12 @@ inline LightTerms opengl_terms(const Light& light, const Material& m, glm::vec3 
     const LightDirection ld = light_direction(light, p);
     const float k = distance_attenuation(light, ld.distance) * spot_factor(light, ld.l);
     LightTerms t;
-    t.ambient = k * m.ambient * light.ambient;
+    t.ambient = k * coefficient(m.ambient, light.ambient);
     const float n_dot_l = glm::dot(n, ld.l);
     if (!(n_dot_l > 0.0f)) return t;
     const glm::vec3 h = half_vector(ld.l, view_direction(p));
-    t.diffuse = k * m.diffuse * light.diffuse * n_dot_l;
-    t.specular = k * m.specular * light.specular * std::pow(glm::max(glm::dot(n, h), 0.0f), m.shininess);
+    t.diffuse = (n_dot_l * k) * coefficient(m.diffuse, light.diffuse);
+    t.specular = (std::pow(glm::max(glm::dot(n, h), 0.0f), m.shininess) * k) * coefficient(m.specular, light.specular);
     return t;
 }
 

@@ -173,12 +173,20 @@ void draw_triangle(BasicFramebuffer<Colour>& fb, const TriangleContext& ctx, Cli
         return;
     }
     std::array<SetupInput, max_clip_vertices> in;
+    std::int64_t x[max_clip_vertices], y[max_clip_vertices];
+    bool finite = true;
     for (int k = 0; k < poly.count; ++k) {
         const std::size_t i = std::size_t(k);
         in[i] = {perspective_divide(poly, k), &poly.vertices[i]};
+        finite = finite && all_finite(in[i].ndc.ndc) && std::isfinite(in[i].ndc.inv_w);
+        x[i] = finite ? snap_to_fixed_clamped(in[i].ndc.ndc.x, ctx.viewport.x, ctx.viewport.width) : 0;
+        y[i] = finite ? snap_to_fixed_clamped(in[i].ndc.ndc.y, ctx.viewport.y, ctx.viewport.height) : 0;
     }
+    // (Clipping keeps every vertex finite; were one not, the polygon is degenerate.)
+    const std::uint32_t keep = finite ? fan_pieces(x, y, poly.count) : 0u;
     bool any_visible = false, any_culled = false;
     for (int k = 1; k + 1 < poly.count; ++k) {  // the polygon as a fan
+        if (!(keep & (1u << (k - 1)))) continue;
         const SetupStatus s = rasterize_piece(in[0], in[std::size_t(k)], in[std::size_t(k + 1)]);
         any_visible |= s == SetupStatus::visible;
         any_culled |= s == SetupStatus::culled;

@@ -129,17 +129,20 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
     const Viewport& vp = d.uniforms.viewport;
     const auto base = std::uint32_t(c.pool.v.size());
     bool finite = true;
+    std::int64_t x[max_clip_vertices], y[max_clip_vertices];
     for (int k = 0; k < poly.count; ++k) {
         const std::size_t q = std::size_t(k);
         const NdcVertex n = perspective_divide(poly, k);
         finite = finite && all_finite(n.ndc) && std::isfinite(n.inv_w);
-        push_vertex(c.pool, finite ? snap_to_fixed_clamped(n.ndc.x, vp.x, vp.width) : 0,
-                    finite ? snap_to_fixed_clamped(n.ndc.y, vp.y, vp.height) : 0,
-                    window_depth(n.ndc.z), n.inv_w, poly.vertices[q], d.uniforms.per_pixel);
+        x[q] = finite ? snap_to_fixed_clamped(n.ndc.x, vp.x, vp.width) : 0;
+        y[q] = finite ? snap_to_fixed_clamped(n.ndc.y, vp.y, vp.height) : 0;
+        push_vertex(c.pool, x[q], y[q], window_depth(n.ndc.z), n.inv_w, poly.vertices[q], d.uniforms.per_pixel);
     }
+    const std::uint32_t keep = finite ? fan_pieces(x, y, poly.count) : 0u;
     bool any_visible = false, any_culled = false;
     if (finite)
         for (int k = 1; k + 1 < poly.count; ++k) {
+            if (!(keep & (1u << (k - 1)))) continue;
             const SetupStatus s = bin_triangle(c, scissor, c.pool, base, base + std::uint32_t(k),
                                                base + std::uint32_t(k + 1), base, bands);
             any_visible |= s == SetupStatus::visible;

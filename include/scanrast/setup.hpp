@@ -92,6 +92,25 @@ inline std::int64_t snap_to_fixed_clamped(float ndc, int origin, int size) noexc
     return std::clamp<std::int64_t>(snap_to_fixed(std::clamp(ndc, -1e9f, 1e9f), origin, size), -limit, limit);
 }
 
+// The pieces (0, k, k + 1) of a clipped polygon's fan to draw, from its
+// snapped vertices: bit k - 1 set for piece k. A clipped polygon is convex,
+// but snapping to 1/256 pixel can fold a thin one; a piece whose winding is
+// the reverse of the whole polygon's (the sign of the sum of the pieces'
+// areas) then lies over the other pieces, and drawing it would cover pixels
+// twice, so it is left out.
+inline std::uint32_t fan_pieces(const std::int64_t* x, const std::int64_t* y, int count) noexcept {
+    std::int64_t area[max_clip_vertices] = {};
+    std::int64_t total = 0;
+    for (int k = 1; k + 1 < count; ++k) {
+        area[k] = (x[k] - x[0]) * (y[k + 1] - y[0]) - (x[k + 1] - x[0]) * (y[k] - y[0]);
+        total += area[k];
+    }
+    std::uint32_t keep = 0;
+    for (int k = 1; k + 1 < count; ++k)
+        if (area[k] != 0 && (area[k] > 0) == (total > 0) && total != 0) keep |= 1u << (k - 1);
+    return keep;
+}
+
 // Window depth from NDC z: z_ndc 0.5 + 0.5, clamped to [0, 1].
 inline float window_depth(float z_ndc) noexcept { return std::clamp(z_ndc * 0.5f + 0.5f, 0.0f, 1.0f); }
 

@@ -56,12 +56,14 @@ inline glm::vec3 unit_or_zero(glm::vec3 n) noexcept {
 // The clip-space position M p of a point, computed so that it is the same
 // on every path and with or without fused multiply-add: each product of two
 // floats is exact in double, and the sums are taken in a fixed order. Coverage
-// depends on these bits, so the fast path computes them the same way.
+// depends on these bits, so the fast path computes them the same way, and
+// the rounding to float is pinned (see detail::to_float_pinned).
 inline glm::vec4 transform_point(const glm::mat4& m, glm::vec3 p) noexcept {
     const double x = p.x, y = p.y, z = p.z;
     glm::vec4 r;
     for (int i = 0; i < 4; ++i)
-        r[i] = float(((double(m[0][i]) * x + double(m[1][i]) * y) + double(m[2][i]) * z) + double(m[3][i]));
+        r[i] = detail::to_float_pinned(((double(m[0][i]) * x + double(m[1][i]) * y) + double(m[2][i]) * z) +
+                                       double(m[3][i]));
     return r;
 }
 

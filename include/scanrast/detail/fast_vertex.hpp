@@ -91,7 +91,8 @@ inline V3 unit_or_zero(const V3& v) {
     if (ordinary.all()) return v * simd::rsqrt(len2);
     const F m = simd::max(abs(v.x), simd::max(abs(v.y), abs(v.z)));
     const M ok = (m > F::set1(0.0f)) & simd::is_finite(v.x) & simd::is_finite(v.y) & simd::is_finite(v.z);
-    const V3 s = v * (F::set1(1.0f) / simd::select(ok, m, F::set1(1.0f)));
+    const V3 s = {v.x / simd::select(ok, m, F::set1(1.0f)), v.y / simd::select(ok, m, F::set1(1.0f)),
+                  v.z / simd::select(ok, m, F::set1(1.0f))};  // not v * (1 / m): 1 / m overflows for subnormal m
     const F inv = simd::select(ok, simd::rsqrt(simd::select(ok, dot(s, s), F::set1(1.0f))), F::set1(0.0f));
     return s * inv;
 }
@@ -147,7 +148,8 @@ inline V3 illuminate(const VertexUniforms& u, const V3& p, const V3& n) {
         }
         const F spec = simd::select(lit, simd::pow(spec_base, shininess), zero);
         const F diff = simd::select(lit, n_dot_l, zero);
-        const glm::vec3 ka = m.ambient * light.ambient, kd = m.diffuse * light.diffuse, ks = m.specular * light.specular;
+        const glm::vec3 ka = coefficient(m.ambient, light.ambient), kd = coefficient(m.diffuse, light.diffuse),
+                        ks = coefficient(m.specular, light.specular);
         const F ambient_k = u.model == LightingModel::phong ? F::set1(1.0f) : k;
         const F dk = diff * k, sk = spec * k;
         c.x = c.x + simd::fmadd(F::set1(ka.x), ambient_k, simd::fmadd(F::set1(kd.x), dk, F::set1(ks.x) * sk));

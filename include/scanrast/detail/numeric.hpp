@@ -42,6 +42,20 @@ inline std::int64_t ceil_div(std::int64_t a, std::int64_t b) noexcept {
     return (a % b != 0 && a > 0) ? q + 1 : q;
 }
 
+// x rounded to float, as a value the optimiser cannot see through. GCC 12
+// at -O3 with AVX (its SLP vectorizer) has been seen to forward the double
+// before the rounding to a later use of the float converted back to double;
+// coverage depends on these bits, so the rounding is pinned down here.
+inline float to_float_pinned(double x) noexcept {
+    float f = float(x);
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+    asm("" : "+x"(f));
+#elif defined(__GNUC__)
+    asm("" : "+r"(f));
+#endif
+    return f;
+}
+
 inline void require_finite(const glm::mat4& m, const char* what) {
     if (!all_finite(m)) throw error(std::string(what) + " has a NaN or infinite element");
 }
