@@ -530,6 +530,34 @@ TEST_CASE("robustness: a thin triangle crossing the near and far planes covers e
     }
 }
 
+TEST_CASE("robustness: a fan whose clipped sliver snapping folds over its tip covers each pixel at most once") {
+    // Found by fuzz_nice_fan: a fan around a centre at z / w = 1.0004 (beyond
+    // the far plane). Clipped by the far plane, triangle 5 is a sliver quad
+    // whose two vertices at the tip, two 1/256 pixel steps apart, crossed over
+    // when snapped: no fan of its four vertices has pieces of one winding,
+    // and the piece drawn from vertex 0 reached over the shared edge into
+    // triangle 6, covering pixel (3, 9) twice. Such a polygon is drawn by its
+    // winding number instead.
+    const Frame fr{6, 22, {2, 2, 2, 18}};
+    const ClipVertex c = cv(1.38377702f, -0.582032323f, 1.30354965f, 1.30307245f);
+    const std::vector<ClipVertex> ring = {
+        cv(-0.103655346f, -0.103655346f, -0.153592557f, 0.0615785271f), cv(1.76642609f, -1.76642609f, -2.47081232f, 1.04938066f),
+        cv(2.10099316f, 2.03508067f, -0.789562821f, 1.24813688f),     cv(0.287780106f, 0.287780106f, 0.213754714f, 0.170961514f),
+        cv(-0.595493317f, 0.595493317f, -0.82194221f, 0.353764683f),  cv(-2.23382378f, 1.60583353f, 0.622974277f, 1.32704759f),
+        cv(-0.869215846f, 0.475458503f, 0.127385929f, 0.516375005f),  cv(-1.9998939f, -1.98988461f, 3.56423044f, 1.18807685f)};
+    std::vector<ClipVertex> fan;
+    for (std::size_t i = 0; i < ring.size(); ++i) fan.insert(fan.end(), {c, ring[i], ring[(i + 1) % ring.size()]});
+    for (const Via via : vias) {
+        INFO(via_name(via));
+        const Drawn d = draw_list(fr, fan, no_cull(), via);
+        check_sound(d);
+        int twice = 0, once = 0;
+        for (int k : d.count) twice += k > 1, once += k == 1;
+        CHECK(twice == 0);
+        CHECK(once > 10);
+    }
+}
+
 TEST_CASE("robustness: random thin triangles through the clip planes never cover a pixel twice") {
     // Thin triangles along random lines through the viewport: one vertex
     // near the screen, two spread up to 1e5 NDC along the line (beyond the
@@ -829,6 +857,33 @@ TEST_CASE("robustness: clip_triangle keeps every vertex inside the clip volume w
                                scanrast::clip_planes_mask;
     const scanrast::ClipPolygon poly = scanrast::clip_triangle(vol, a, b, c, mask);
     CHECK(poly.count <= scanrast::max_clip_vertices);
+    for (int k = 0; k < poly.count; ++k) {
+        const glm::dvec4 p = poly.positions[std::size_t(k)];
+        const double size = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), std::abs(p.w)});
+        for (std::size_t i = 0; i < vol.planes.size(); ++i) {
+            CAPTURE(k);
+            CAPTURE(i);
+            CHECK(vol.planes[i].distance(p) >= -1e-6 * size);
+        }
+    }
+}
+
+TEST_CASE("robustness: clip_triangle keeps the corner of two planes on its edge when the edge lies at w ~ 0") {
+    // Found by fuzz_clipper. Vertex c is behind the eye, so plane w >= w_min
+    // makes an edge of points "at infinity" (w = 1.2e-38, x, y, z of order
+    // 1); the far plane keeps the part with z <= 0 of it. The bottom guard
+    // plane then cut that edge, and both ends' distances to it were rounding
+    // noise: the exact corner of the two planes lay beyond the edge, at
+    // z = 3 w / 1e-38, far outside the far plane. The corner is used only
+    // where it lies on the edge.
+    const scanrast::ClipVolume vol = scanrast::clip_volume(2123, 2123, 14264, 14264);
+    const ClipVertex a = cv(1.30588245f, 1.30588245f, 3, 3), b = cv(-47031, 9.5370342e-07f, 9.53674316e-07f, 5.0706024e+30f),
+                     c = cv(-3.09480287e+26f, -3.09480287e+26f, -3.09480287e+26f, -3.24513602e+32f);
+    const std::uint32_t mask = (scanrast::outcode(vol, a.position) | scanrast::outcode(vol, b.position) |
+                                scanrast::outcode(vol, c.position)) &
+                               scanrast::clip_planes_mask;
+    const scanrast::ClipPolygon poly = scanrast::clip_triangle(vol, a, b, c, mask);
+    CHECK(poly.count >= 3);
     for (int k = 0; k < poly.count; ++k) {
         const glm::dvec4 p = poly.positions[std::size_t(k)];
         const double size = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), std::abs(p.w)});

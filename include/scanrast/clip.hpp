@@ -249,7 +249,18 @@ inline void clip_intersection(const ClipPlane& plane, int plane_index, const Cli
         while (!(planes & (1u << along))) ++along;
         glm::dvec4 q;
         glm::dvec3 c;
-        if (detail::exact_plane_intersection(volume.planes[std::size_t(along)], plane, corners, q, c)) {
+        // The corner must lie on the edge (a, b): where the ends' distances
+        // to this plane are rounding noise of the wrong sign (both ends on a
+        // line near w = 0, say), the true corner lies beyond them.
+        const glm::dvec4 ab = b - a;
+        int axis = 0;
+        for (int k2 = 1; k2 < 4; ++k2)
+            if (std::abs(ab[k2]) > std::abs(ab[axis])) axis = k2;
+        const auto on_edge = [&](const glm::dvec4& point) {
+            const double f = (point[axis] - a[axis]) / ab[axis];
+            return f >= -1e-9 && f <= 1.0 + 1e-9;
+        };
+        if (detail::exact_plane_intersection(volume.planes[std::size_t(along)], plane, corners, q, c) && on_edge(q)) {
             p = q;
             // The attributes at the same barycentric coordinates.
             const ClipVertex &u = in.input[0], &v = in.input[1], &w = in.input[2];

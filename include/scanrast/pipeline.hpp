@@ -183,11 +183,27 @@ void draw_triangle(BasicFramebuffer<Colour>& fb, const TriangleContext& ctx, Cli
         y[i] = finite ? snap_to_fixed_clamped(in[i].ndc.ndc.y, ctx.viewport.y, ctx.viewport.height) : 0;
     }
     // (Clipping keeps every vertex finite; were one not, the polygon is degenerate.)
-    const std::uint32_t keep = finite ? fan_pieces(x, y, poly.count) : 0u;
+    const Fan fan = finite ? fan_pieces(x, y, poly.count) : Fan{};
+    if (fan.folded) {
+        FoldedPolygon folded;
+        const SetupStatus s = setup_folded(in.data(), x, y, poly.count, fan, ctx.viewport, ctx.scissor, ctx.cull,
+                                           ctx.front_face, folded);
+        if (s == SetupStatus::visible) {
+            FragmentCounts n;
+            for_each_folded_pixel(folded, folded.bounds, [&](const TriangleSetup& t, int px, int py) {
+                shade_pixel(t, ctx.raster, shade, px, py, fb.depth(px, py), fb.colour(px, py), n);
+            });
+            stats.fragments_shaded += n.fragments;
+            stats.fragments_passed += n.passed;
+        }
+        ++(s == SetupStatus::visible ? stats.rasterized : s == SetupStatus::culled ? stats.culled : stats.degenerate);
+        return;
+    }
     bool any_visible = false, any_culled = false;
     for (int k = 1; k + 1 < poly.count; ++k) {  // the polygon as a fan
-        if (!(keep & (1u << (k - 1)))) continue;
-        const SetupStatus s = rasterize_piece(in[0], in[std::size_t(k)], in[std::size_t(k + 1)]);
+        if (!(fan.keep & (1u << (k - 1)))) continue;
+        const auto at = [&](int i) { return in[std::size_t((fan.apex + i) % poly.count)]; };
+        const SetupStatus s = rasterize_piece(at(0), at(k), at(k + 1));
         any_visible |= s == SetupStatus::visible;
         any_culled |= s == SetupStatus::culled;
     }

@@ -132,34 +132,107 @@ struct InterpolatedColour {
     glm::vec4 operator()(const Fragment& f) const noexcept { return f.colour; }
 };
 
+// One covered pixel (px, py) of triangle t: interpolation, the depth test
+// against `stored`, and the shaded colour into `colour`.
+template <class Colour, class Shader>
+void shade_pixel(const TriangleSetup& t, const RasterState& state, Shader&& shade, int px, int py, float& stored,
+                 Colour& colour, FragmentCounts& counts) {
+    const auto& v = t.vertices;
+    Fragment f;
+    f.x = px;
+    f.y = py;
+    const std::array<double, 3> l = barycentrics(t, px, py);
+    f.depth = std::clamp(float(l[0] * t.depth[0] + l[1] * t.depth[1] + l[2] * t.depth[2]), 0.0f, 1.0f);
+    ++counts.fragments;
+    if (state.depth_test && !depth_passes(state.depth_func, f.depth, stored)) return;
+    ++counts.passed;
+    if (state.depth_test && state.depth_write) stored = f.depth;
+    f.weights = attribute_weights(t, l, state.interpolation);
+    f.colour = state.shading == Shading::flat ? v[0].colour
+                                              : interpolate(f.weights, v[0].colour, v[1].colour, v[2].colour);
+    f.eye_position = interpolate(f.weights, v[0].eye_position, v[1].eye_position, v[2].eye_position);
+    f.eye_normal = interpolate(f.weights, v[0].eye_normal, v[1].eye_normal, v[2].eye_normal);
+    store_colour(colour, shade(f));
+}
+
 // Rasterizes one set-up triangle into fb. `shade(fragment)` gives the colour
 // of each fragment that passes the depth test.
 template <class Colour, class Shader = InterpolatedColour>
 FragmentCounts rasterize(const TriangleSetup& t, BasicFramebuffer<Colour>& fb, const RasterState& state,
                          Shader&& shade = {}) {
     FragmentCounts counts;
-    const auto& v = t.vertices;
     for_each_span(t, [&](const Span& s) {
-        for (int px = s.x0; px < s.x1; ++px) {
-            Fragment f;
-            f.x = px;
-            f.y = s.y;
-            const std::array<double, 3> l = barycentrics(t, px, s.y);
-            f.depth = std::clamp(float(l[0] * t.depth[0] + l[1] * t.depth[1] + l[2] * t.depth[2]), 0.0f, 1.0f);
-            ++counts.fragments;
-            float& stored = fb.depth(px, s.y);
-            if (state.depth_test && !depth_passes(state.depth_func, f.depth, stored)) continue;
-            ++counts.passed;
-            if (state.depth_test && state.depth_write) stored = f.depth;
-            f.weights = attribute_weights(t, l, state.interpolation);
-            f.colour = state.shading == Shading::flat ? v[0].colour
-                                                      : interpolate(f.weights, v[0].colour, v[1].colour, v[2].colour);
-            f.eye_position = interpolate(f.weights, v[0].eye_position, v[1].eye_position, v[2].eye_position);
-            f.eye_normal = interpolate(f.weights, v[0].eye_normal, v[1].eye_normal, v[2].eye_normal);
-            store_colour(fb.colour(px, s.y), shade(f));
-        }
+        for (int px = s.x0; px < s.x1; ++px)
+            shade_pixel(t, state, shade, px, s.y, fb.depth(px, s.y), fb.colour(px, s.y), counts);
     });
     return counts;
+}
+
+// A clipped polygon that snapping folded over itself (see fan_pieces): its
+// fan pieces, each set up counter-clockwise, with +1 where the piece turns
+// as the whole polygon does and -1 where it turns against it. The sum of
+// these over the pieces containing a pixel centre is the snapped polygon's
+// winding number there; the polygon covers the centres where it is 1, each
+// once, drawn with the attributes of the first piece (+1) containing it.
+// Every edge test is a piece's own, with its fill rule, so the polygon's
+// outer edges meet its neighbours' as any triangle's do.
+struct FoldedPolygon {
+    std::array<TriangleSetup, max_clip_vertices - 2> pieces;
+    std::array<int, max_clip_vertices - 2> winding{};
+    int count = 0;
+    PixelRect bounds;  // the union of the pieces' bounds
+};
+
+// Sets up a folded polygon from its vertices in order; culled (and nothing
+// set up) if the whole polygon faces the culled way.
+inline SetupStatus setup_folded(const SetupInput* in, const std::int64_t* x, const std::int64_t* y, int n,
+                                const Fan& fan, const Viewport& viewport, const PixelRect& scissor, CullMode cull,
+                                FrontFace front, FoldedPolygon& out) noexcept {
+    out.count = 0;
+    out.bounds = {0, 0, 0, 0};
+    const bool front_facing = (front == FrontFace::ccw) == (fan.winding > 0);
+    if ((cull == CullMode::back && !front_facing) || (cull == CullMode::front && front_facing))
+        return SetupStatus::culled;
+    for (int i = 1; i + 1 < n; ++i) {
+        const int a = fan.apex, b = (fan.apex + i) % n, c = (fan.apex + i + 1) % n;
+        const std::int64_t area = (x[b] - x[a]) * (y[c] - y[a]) - (x[c] - x[a]) * (y[b] - y[a]);
+        TriangleSetup& t = out.pieces[std::size_t(out.count)];
+        if (area == 0 || setup_triangle(in[a], in[b], in[c], viewport, scissor, CullMode::none, front, t) !=
+                             SetupStatus::visible)
+            continue;
+        out.winding[std::size_t(out.count)] = (area > 0) == (fan.winding > 0) ? 1 : -1;
+        out.bounds = out.count == 0 ? t.bounds
+                                    : PixelRect{std::min(out.bounds.x0, t.bounds.x0), std::min(out.bounds.y0, t.bounds.y0),
+                                                std::max(out.bounds.x1, t.bounds.x1), std::max(out.bounds.y1, t.bounds.y1)};
+        ++out.count;
+    }
+    return out.count > 0 ? SetupStatus::visible : SetupStatus::degenerate;
+}
+
+// Calls visit(piece, px, py) once for every pixel of `clip` the folded polygon covers.
+template <class Visit>
+void for_each_folded_pixel(const FoldedPolygon& f, const PixelRect& clip, Visit&& visit) {
+    const auto inside = [](const TriangleSetup& t, int px, int py) {
+        return t.edges[0].inside(px, py) && t.edges[1].inside(px, py) && t.edges[2].inside(px, py);
+    };
+    for (int j = 0; j < f.count; ++j) {
+        if (f.winding[std::size_t(j)] < 0) continue;
+        const TriangleSetup& t = f.pieces[std::size_t(j)];
+        Span s;
+        for (int py = std::max(t.bounds.y0, clip.y0); py < std::min(t.bounds.y1, clip.y1); ++py) {
+            if (!row_span(t, py, s)) continue;
+            for (int px = std::max(s.x0, clip.x0); px < std::min(s.x1, clip.x1); ++px) {
+                int sum = 0;
+                bool earlier = false;
+                for (int k = 0; k < f.count; ++k)
+                    if (inside(f.pieces[std::size_t(k)], px, py)) {
+                        sum += f.winding[std::size_t(k)];
+                        earlier = earlier || (k < j && f.winding[std::size_t(k)] > 0);
+                    }
+                if (sum == 1 && !earlier) visit(t, px, py);
+            }
+        }
+    }
 }
 
 }  // namespace scanrast

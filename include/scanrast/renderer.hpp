@@ -56,8 +56,8 @@ struct FastDraw {
 
 struct TriRecord {
     const FastDraw* draw;
-    const VertexArrays* source;
-    std::uint32_t v[3];       // counter-clockwise
+    const VertexArrays* source;  // null: v[0] indexes the chunk's folds
+    std::uint32_t v[3];          // counter-clockwise
     std::uint32_t provoking;  // the vertex whose colour flat shading uses
 };
 
@@ -67,6 +67,7 @@ struct TriChunk {
     std::vector<TriRecord> records;
     std::vector<std::vector<std::uint32_t>> bins;  // per band: indices into records
     VertexArrays pool;                             // vertices made by clipping
+    std::vector<FoldedPolygon> folds;              // clipped polygons snapping folded (records with no source)
     Stats stats;
     std::size_t bad_index = SIZE_MAX;              // position of the first index out of range, if any
 };
@@ -138,17 +139,51 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
         y[q] = finite ? snap_to_fixed_clamped(n.ndc.y, vp.y, vp.height) : 0;
         push_vertex(c.pool, x[q], y[q], window_depth(n.ndc.z), n.inv_w, poly.vertices[q], d.uniforms.per_pixel);
     }
-    const std::uint32_t keep = finite ? fan_pieces(x, y, poly.count) : 0u;
+    const Fan fan = finite ? fan_pieces(x, y, poly.count) : Fan{};
+    if (fan.folded) {  // drawn by winding number, exactly as the reference does (draw_triangle)
+        std::array<SetupInput, max_clip_vertices> in;
+        for (int k = 0; k < poly.count; ++k) in[std::size_t(k)] = {perspective_divide(poly, k), &poly.vertices[std::size_t(k)]};
+        FoldedPolygon f;
+        const SetupStatus s = setup_folded(in.data(), x, y, poly.count, fan, vp, scissor, d.cull, d.front_face, f);
+        if (s == SetupStatus::visible && !f.bounds.empty()) {
+            const auto r = std::uint32_t(c.records.size());
+            c.records.push_back({c.draw, nullptr, {std::uint32_t(c.folds.size()), 0, 0}, 0});
+            c.folds.push_back(f);
+            const int b0 = f.bounds.y0 / band_rows, b1 = std::min(bands - 1, (f.bounds.y1 - 1) / band_rows);
+            for (int b = b0; b <= b1; ++b) c.bins[std::size_t(b)].push_back(r);
+        }
+        ++(s == SetupStatus::visible ? c.stats.rasterized : s == SetupStatus::culled ? c.stats.culled : c.stats.degenerate);
+        return;
+    }
     bool any_visible = false, any_culled = false;
     if (finite)
         for (int k = 1; k + 1 < poly.count; ++k) {
-            if (!(keep & (1u << (k - 1)))) continue;
-            const SetupStatus s = bin_triangle(c, scissor, c.pool, base, base + std::uint32_t(k),
-                                               base + std::uint32_t(k + 1), base, bands);
+            if (!(fan.keep & (1u << (k - 1)))) continue;
+            const auto at = [&](int i) { return base + std::uint32_t((fan.apex + i) % poly.count); };
+            const SetupStatus s = bin_triangle(c, scissor, c.pool, at(0), at(k), at(k + 1), base, bands);
             any_visible |= s == SetupStatus::visible;
             any_culled |= s == SetupStatus::culled;
         }
     ++(any_visible ? c.stats.rasterized : any_culled ? c.stats.culled : c.stats.degenerate);
+}
+
+// A folded clipped polygon into the rows of one band, as the reference draws it.
+inline void rasterize_folded(const FoldedPolygon& f, const FastDraw& d, const BandTarget& bt, ShadeCounts& counts) {
+    FragmentCounts n;
+    Rgba8* colour = reinterpret_cast<Rgba8*>(bt.colour);
+    const auto visit_with = [&](auto&& shade) {
+        for_each_folded_pixel(f, bt.clip, [&](const TriangleSetup& t, int px, int py) {
+            const std::size_t at = std::size_t(bt.height - 1 - py) * std::size_t(bt.width) + std::size_t(px);
+            shade_pixel(t, d.raster, shade, px, py, bt.depth[at], colour[at], n);
+        });
+    };
+    if (d.uniforms.per_pixel)
+        visit_with(PhongShader{LightingEnvironment{d.uniforms.lights, d.uniforms.global_ambient, d.uniforms.model},
+                               &d.uniforms.material});
+    else
+        visit_with(InterpolatedColour{});
+    counts.fragments += n.fragments;
+    counts.passed += n.passed;
 }
 
 inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
@@ -320,6 +355,7 @@ public:
                 for (auto& bin : ch.bins) bin.clear();
                 ch.pool.v.clear();
                 ch.pool.eye.clear();
+                ch.folds.clear();
                 ch.stats = {};
                 ch.bad_index = SIZE_MAX;
                 chunk_scissor_.resize(nchunks);
@@ -357,6 +393,10 @@ public:
                 const detail::BandTarget bt{colour, depth, width, height, clip};
                 for (const std::uint32_t r : ch.bins[b]) {
                     const detail::TriRecord& rec = ch.records[r];
+                    if (rec.source == nullptr) {
+                        detail::rasterize_folded(ch.folds[rec.v[0]], *rec.draw, bt, band_counts[b]);
+                        continue;
+                    }
                     const detail::VertexArrays& s = *rec.source;
                     detail::FastTriangle t;
                     for (int k = 0; k < 3; ++k) {

@@ -92,23 +92,47 @@ inline std::int64_t snap_to_fixed_clamped(float ndc, int origin, int size) noexc
     return std::clamp<std::int64_t>(snap_to_fixed(std::clamp(ndc, -1e9f, 1e9f), origin, size), -limit, limit);
 }
 
-// The pieces (0, k, k + 1) of a clipped polygon's fan to draw, from its
-// snapped vertices: bit k - 1 set for piece k. A clipped polygon is convex,
-// but snapping to 1/256 pixel can fold a thin one; a piece whose winding is
-// the reverse of the whole polygon's (the sign of the sum of the pieces'
-// areas) then lies over the other pieces, and drawing it would cover pixels
-// twice, so it is left out.
-inline std::uint32_t fan_pieces(const std::int64_t* x, const std::int64_t* y, int count) noexcept {
-    std::int64_t area[max_clip_vertices] = {};
-    std::int64_t total = 0;
-    for (int k = 1; k + 1 < count; ++k) {
-        area[k] = (x[k] - x[0]) * (y[k + 1] - y[0]) - (x[k + 1] - x[0]) * (y[k] - y[0]);
-        total += area[k];
-    }
+// How to draw a clipped polygon as a fan of triangles (apex, apex + i,
+// apex + i + 1), from its snapped vertices: bit i - 1 of `keep` set for
+// piece i. A clipped polygon is convex, but snapping to 1/256 pixel can
+// make a thin one slightly non-convex; a fan from a vertex it is not
+// star-shaped from then has pieces of the opposite winding, which overlap
+// the others (their pixels would be drawn twice, or a neighbour's drawn).
+// So the apex is the first vertex from which every piece winds as the
+// whole polygon does (for a convex polygon, vertex 0; for one reflex
+// vertex, that vertex). Where there is none the polygon is `folded`: it is
+// drawn by winding number instead (FoldedPolygon). Zero-area pieces cover
+// nothing and are left out.
+struct Fan {
+    int apex = 0;
     std::uint32_t keep = 0;
-    for (int k = 1; k + 1 < count; ++k)
-        if (area[k] != 0 && (area[k] > 0) == (total > 0) && total != 0) keep |= 1u << (k - 1);
-    return keep;
+    int winding = 0;      // the polygon's: +1 counter-clockwise, -1 clockwise, 0 no area
+    bool folded = false;  // no apex works: see FoldedPolygon (raster.hpp)
+};
+inline Fan fan_pieces(const std::int64_t* x, const std::int64_t* y, int count) noexcept {
+    std::int64_t total = 0;  // twice the signed area (shoelace)
+    for (int k = 0; k < count; ++k) {
+        const int j = (k + 1) % count;
+        total += x[k] * y[j] - x[j] * y[k];
+    }
+    Fan best;
+    if (total == 0 || count < 3) return best;
+    best.winding = total > 0 ? 1 : -1;
+    best.folded = true;
+    int fewest = count;
+    for (int apex = 0; apex < count; ++apex) {
+        Fan f{apex, 0, best.winding, true};
+        int opposite = 0;
+        for (int i = 1; i + 1 < count; ++i) {
+            const int p = (apex + i) % count, q = (apex + i + 1) % count;
+            const std::int64_t area = (x[p] - x[apex]) * (y[q] - y[apex]) - (x[q] - x[apex]) * (y[p] - y[apex]);
+            if (area != 0 && (area > 0) == (total > 0)) f.keep |= 1u << (i - 1);
+            opposite += area != 0 && (area > 0) != (total > 0);
+        }
+        if (opposite == 0) return {apex, f.keep, best.winding, false};
+        if (opposite < fewest) fewest = opposite, best = f;
+    }
+    return best;
 }
 
 // Window depth from NDC z: z_ndc 0.5 + 0.5, clamped to [0, 1].

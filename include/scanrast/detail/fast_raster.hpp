@@ -9,7 +9,8 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
-#include <optional>
+#include <cstring>
+#include <new>
 
 #include "../framebuffer.hpp"
 #include "../raster.hpp"
@@ -50,54 +51,40 @@ inline simd::M depth_pass(simd::F incoming, simd::F stored) {
     else return incoming == incoming | (incoming != incoming);
 }
 
-// Per-triangle constants of the span loop: the attributes as functions of
-// the barycentrics l1, l2: a = a0 + l1 (a1 - a0) + l2 (a2 - a0).
-inline constexpr int plane_count = 11;  // z, q (1/w or 1), colour r g b, eye position xyz, eye normal xyz
+// Per-triangle constants of the span loop: each attribute as a function of
+// the barycentrics l1, l2, a = a0 + l1 (a1 - a0) + l2 (a2 - a0), broadcast
+// to lanes: z, then q (1/w, or 1 for screen-linear interpolation), then the
+// numerators (value x q) of colour and, for per-pixel shading only, of the
+// eye-space position and normal. Only the planes a triangle uses are set.
+inline constexpr int plane_count = 11;
 
-struct Planes {
-    // z, then q, then the numerators (value x q) of colour and eye attributes
-    float base[plane_count], d1[plane_count], d2[plane_count];
-    bool perspective, flat, per_pixel;
-    float flat_colour[3];
-};
-
-inline Planes make_planes(const FastTriangle& t, const RasterState& s, const float provoking[3], bool per_pixel) {
-    Planes p{};
-    p.perspective = s.interpolation == Interpolation::perspective;
-    p.flat = s.shading == Shading::flat;
-    p.per_pixel = per_pixel;
-    float q[3], num[9][3];
-    for (int i = 0; i < 3; ++i) {
-        q[i] = p.perspective ? t.inv_w[i] : 1.0f;
-        num[0][i] = t.r[i] * q[i];
-        num[1][i] = t.g[i] * q[i];
-        num[2][i] = t.b[i] * q[i];
-        for (int k = 0; k < 6; ++k) num[3 + k][i] = per_pixel ? t.eye[k][i] * q[i] : 0.0f;
-    }
-    const float* attr[plane_count] = {t.z, q, num[0], num[1], num[2], num[3], num[4], num[5], num[6], num[7], num[8]};
-    for (int a = 0; a < plane_count; ++a) {
-        p.base[a] = attr[a][0];
-        p.d1[a] = attr[a][1] - attr[a][0];
-        p.d2[a] = attr[a][2] - attr[a][0];
-    }
-    for (int c = 0; c < 3; ++c) p.flat_colour[c] = provoking[c];
-    return p;
-}
-
-// The planes in lanes, broadcast once per triangle.
 struct LanePlanes {
     simd::F base[plane_count], d1[plane_count], d2[plane_count], flat[3];
     bool perspective, flat_shaded;
     const VertexUniforms* lit;  // per-pixel shading: the lights and material, else null
-    LanePlanes(const Planes& p, const VertexUniforms* lighting)
-        : perspective(p.perspective), flat_shaded(p.flat), lit(p.per_pixel ? lighting : nullptr) {
-        const int n = p.per_pixel ? plane_count : 5;
-        for (int a = 0; a < n; ++a) {
-            base[a] = simd::F::set1(p.base[a]);
-            d1[a] = simd::F::set1(p.d1[a]);
-            d2[a] = simd::F::set1(p.d2[a]);
+
+    LanePlanes(const FastTriangle& t, const RasterState& s, const float provoking[3], const VertexUniforms* lighting)
+        : perspective(s.interpolation == Interpolation::perspective),
+          flat_shaded(s.shading == Shading::flat),
+          lit(lighting) {
+        float q[3];
+        for (int i = 0; i < 3; ++i) q[i] = perspective ? t.inv_w[i] : 1.0f;
+        const auto set = [&](int a, float v0, float v1, float v2) {
+            base[a] = simd::F::set1(v0);
+            d1[a] = simd::F::set1(v1 - v0);
+            d2[a] = simd::F::set1(v2 - v0);
+        };
+        set(0, t.z[0], t.z[1], t.z[2]);
+        set(1, q[0], q[1], q[2]);
+        if (flat_shaded) {
+            for (int c = 0; c < 3; ++c) flat[c] = simd::F::set1(provoking[c]);
+        } else {
+            set(2, t.r[0] * q[0], t.r[1] * q[1], t.r[2] * q[2]);
+            set(3, t.g[0] * q[0], t.g[1] * q[1], t.g[2] * q[2]);
+            set(4, t.b[0] * q[0], t.b[1] * q[1], t.b[2] * q[2]);
         }
-        for (int c = 0; c < 3; ++c) flat[c] = simd::F::set1(p.flat_colour[c]);
+        if (lit)
+            for (int k = 0; k < 6; ++k) set(5 + k, t.eye[k][0] * q[0], t.eye[k][1] * q[1], t.eye[k][2] * q[2]);
     }
 };
 
@@ -105,26 +92,11 @@ struct ShadeCounts {
     std::uint64_t fragments = 0, passed = 0;
 };
 
-// Shades lanes [x, x + width) of row `row` (memory row) given coverage `cover`
-// and barycentrics l1, l2.
-template <DepthFunc Func>
-inline void shade_lanes(const BandTarget& bt, const LanePlanes& p, const RasterState& s, int x, int row, simd::M cover,
-                        simd::F l1, simd::F l2, ShadeCounts& counts) {
+// The colour of lanes at barycentrics l1, l2, packed to RGBA8.
+inline simd::I colour_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
     using simd::F;
     using simd::I;
-    using simd::M;
     const auto attr = [&](int a) { return simd::fmadd(l2, p.d2[a], simd::fmadd(l1, p.d1[a], p.base[a])); };
-    const std::size_t at = std::size_t(row) * std::size_t(bt.width) + std::size_t(x);
-    const F z = simd::clamp01(attr(0));
-    counts.fragments += unsigned(std::popcount(cover.bits()));
-    M pass = cover;
-    if (s.depth_test) {
-        const F stored = F::load(bt.depth + at, cover);
-        pass = pass & depth_pass<Func>(z, stored);
-        if (!pass.any()) return;
-        if (s.depth_write) z.store(bt.depth + at, pass);
-    }
-    counts.passed += unsigned(std::popcount(pass.bits()));
     F r, g, b;
     if (p.lit) {
         // Per-pixel Phong: the eye-space position and normal interpolated
@@ -147,8 +119,84 @@ inline void shade_lanes(const BandTarget& bt, const LanePlanes& p, const RasterS
     const F k = F::set1(255.0f);
     const I ri = simd::round_to_int(simd::clamp01(r) * k), gi = simd::round_to_int(simd::clamp01(g) * k),
             bi = simd::round_to_int(simd::clamp01(b) * k);
-    const I rgba = ri | gi.shl<8>() | bi.shl<16>() | I::set1(std::int32_t(0xff000000u));
-    rgba.store(bt.colour + at, pass);
+    return ri | gi.shl<8>() | bi.shl<16>() | I::set1(std::int32_t(0xff000000u));
+}
+
+inline simd::F depth_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
+    return simd::clamp01(simd::fmadd(l2, p.d2[0], simd::fmadd(l1, p.d1[0], p.base[0])));
+}
+
+// Shades lanes [x, x + width) of row `row` (memory row) given coverage `cover`
+// and barycentrics l1, l2.
+template <DepthFunc Func>
+inline void shade_lanes(const BandTarget& bt, const LanePlanes& p, const RasterState& s, int x, int row, simd::M cover,
+                        simd::F l1, simd::F l2, ShadeCounts& counts) {
+    using simd::F;
+    using simd::M;
+    const std::size_t at = std::size_t(row) * std::size_t(bt.width) + std::size_t(x);
+    const F z = depth_lanes(p, l1, l2);
+    counts.fragments += unsigned(std::popcount(cover.bits()));
+    M pass = cover;
+    if (s.depth_test) {
+        const F stored = F::load(bt.depth + at, cover);
+        pass = pass & depth_pass<Func>(z, stored);
+        if (!pass.any()) return;
+        if (s.depth_write) z.store(bt.depth + at, pass);
+    }
+    counts.passed += unsigned(std::popcount(pass.bits()));
+    colour_lanes(p, l1, l2).store(bt.colour + at, pass);
+}
+
+// The depth test of one pixel, as depth_pass does it in lanes.
+template <DepthFunc Func>
+inline bool depth_pass_one(float incoming, float stored) {
+    if constexpr (Func == DepthFunc::less) return incoming < stored;
+    else if constexpr (Func == DepthFunc::lequal) return incoming <= stored;
+    else if constexpr (Func == DepthFunc::equal) return incoming == stored;
+    else if constexpr (Func == DepthFunc::greater) return incoming > stored;
+    else if constexpr (Func == DepthFunc::gequal) return incoming >= stored;
+    else if constexpr (Func == DepthFunc::notequal) return !(incoming == stored);
+    else if constexpr (Func == DepthFunc::never) return false;
+    else return true;
+}
+
+// A tiny triangle's whole bounding box in one vector: lane i is pixel
+// (x0 + i % tile_width, y0 + i / tile_width). The lanes compute exactly what
+// the row loop computes for the same pixels; the few covered pixels are then
+// tested and written one by one (they are not contiguous in memory).
+inline constexpr int tile_width = 4;
+inline constexpr int tile_height = simd::width / tile_width;  // 4 with AVX-512, 2 with AVX2
+
+template <DepthFunc Func>
+inline void shade_tile(const BandTarget& bt, const LanePlanes& p, const RasterState& s, const PixelRect& box,
+                       simd::M cover, simd::F l1, simd::F l2, ShadeCounts& counts) {
+    constexpr int N = simd::width;
+    alignas(64) float zs[N];
+    alignas(64) std::uint32_t rgba[N];
+    const auto at = [&](int i) {
+        const int row = bt.height - 1 - (box.y0 + i / tile_width);
+        return std::size_t(row) * std::size_t(bt.width) + std::size_t(box.x0 + i % tile_width);
+    };
+    const std::uint32_t covered = cover.bits();
+    counts.fragments += unsigned(std::popcount(covered));
+    std::uint32_t pass = covered;
+    depth_lanes(p, l1, l2).store(zs);
+    if (s.depth_test) {
+        pass = 0;
+        for (std::uint32_t b = covered; b != 0; b &= b - 1) {
+            const int i = std::countr_zero(b);
+            if (depth_pass_one<Func>(zs[i], bt.depth[at(i)])) pass |= 1u << i;
+        }
+        if (pass == 0) return;
+    }
+    counts.passed += unsigned(std::popcount(pass));
+    colour_lanes(p, l1, l2).store(reinterpret_cast<std::int32_t*>(rgba));
+    for (std::uint32_t b = pass; b != 0; b &= b - 1) {
+        const int i = std::countr_zero(b);
+        const std::size_t a = at(i);
+        if (s.depth_test && s.depth_write) bt.depth[a] = zs[i];
+        std::memcpy(bt.colour + a, rgba + i, sizeof(std::uint32_t));
+    }
 }
 
 template <DepthFunc Func>
@@ -174,7 +222,8 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
     if (xmax - xmin <= small_triangle_extent && ymax - ymin <= small_triangle_extent) {
         // The planes are set up at the first covered pixel: many tiny
         // triangles cover none.
-        std::optional<LanePlanes> p;
+        alignas(LanePlanes) unsigned char storage[sizeof(LanePlanes)];
+        const LanePlanes* p = nullptr;
         F inv_area_f = F::set1(0.0f);
         // Every edge value inside the box fits in int32: test pixels in lanes.
         std::int32_t step_x[3], step_y[3];
@@ -183,6 +232,25 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
             step_x[i] = std::int32_t(e[i].a);
             step_y[i] = std::int32_t(e[i].b);
             row0[i] = std::int32_t(e[i](box.x0, box.y0) + e[i].bias);
+        }
+        if constexpr (tile_height >= 2) {
+            if (box.x1 - box.x0 <= tile_width && box.y1 - box.y0 <= tile_height) {
+                const I lx = I::ramp() & I::set1(tile_width - 1), ly = I::ramp().shr<2>();
+                static_assert(tile_width == 4);
+                const auto edge = [&](int i) {
+                    return I::set1(row0[i]) + I::set1(step_x[i]) * lx + I::set1(step_y[i]) * ly;
+                };
+                const I e0 = edge(0), e1 = edge(1), e2 = edge(2), zero = I::set1(0);
+                const M cover = (e0 >= zero) & (e1 >= zero) & (e2 >= zero) &
+                                (I::set1(box.x1 - box.x0 - 1) >= lx) & (I::set1(box.y1 - box.y0 - 1) >= ly);
+                if (!cover.any()) return counts;
+                const LanePlanes planes(t, s, provoking, lit);
+                const F inv_area = F::set1(float(1.0 / double(area)));
+                const F l1 = simd::to_float(e1 - I::set1(std::int32_t(e[1].bias))) * inv_area;
+                const F l2 = simd::to_float(e2 - I::set1(std::int32_t(e[2].bias))) * inv_area;
+                shade_tile<Func>(bt, planes, s, box, cover, l1, l2, counts);
+                return counts;
+            }
         }
         const I r0 = I::ramp() * I::set1(step_x[0]), r1 = I::ramp() * I::set1(step_x[1]),
                 r2 = I::ramp() * I::set1(step_x[2]);
@@ -198,7 +266,7 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
                 const M cover = (e0 >= zero) & (e1 >= zero) & (e2 >= zero) & M::first(box.x1 - x);
                 if (!cover.any()) continue;
                 if (!p) {
-                    p.emplace(make_planes(t, s, provoking, lit != nullptr), lit);
+                    p = new (storage) LanePlanes(t, s, provoking, lit);
                     inv_area_f = F::set1(float(1.0 / double(area)));
                 }
                 // Undo the bias for the barycentrics: E = (E + bias) - bias.
@@ -210,7 +278,7 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
         return counts;
     }
     // Large: the exact span per row, then lanes along it.
-    const LanePlanes p(make_planes(t, s, provoking, lit != nullptr), lit);
+    const LanePlanes p(t, s, provoking, lit);
     const double inv_area = 1.0 / double(area);
     const F step1 = F::set1(float(double(e[1].a) * inv_area)), step2 = F::set1(float(double(e[2].a) * inv_area));
     TriangleSetup ts;

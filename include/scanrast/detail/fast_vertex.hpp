@@ -231,6 +231,12 @@ inline void fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u, std::si
                                             x < D::set1(cv.left) * wd, x > D::set1(cv.right) * wd,
                                             y < D::set1(cv.bottom) * wd, y > D::set1(cv.top) * wd,
                                             x < -wd, x > wd, y < -wd, y > wd};
+            std::uint32_t outside = 0;
+            for (const std::uint32_t b : bits) outside |= b;
+            if (outside == 0) {  // the common case: every lane inside every plane
+                for (int j = 0; j < DW; ++j) code[h + j] = 0;
+                continue;
+            }
             // Byte j of spread(bits) is bit j of bits: eight lanes' codes at once.
             std::uint64_t low = 0, high = 0;
             for (int b = 0; b < 8; ++b) low |= spread_bits(bits[b]) << b;
@@ -238,9 +244,12 @@ inline void fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u, std::si
             for (int j = 0; j < DW; ++j)
                 code[h + j] = std::uint16_t(((low >> (8 * j)) & 0xffu) | (((high >> (8 * j)) & 0xffu) << 8));
         }
-        for (std::size_t i = 0; i < std::size_t(N); ++i)
-            if (!std::isfinite(cx[i]) || !std::isfinite(cy[i]) || !std::isfinite(cz[i]) || !std::isfinite(cw[i]))
-                code[i] = std::uint16_t(outcode_non_finite | 0x7ffu);
+        if (!(simd::is_finite(F::load(cx)) & simd::is_finite(F::load(cy)) & simd::is_finite(F::load(cz)) &
+              simd::is_finite(w))
+                 .all())
+            for (std::size_t i = 0; i < std::size_t(N); ++i)
+                if (!std::isfinite(cx[i]) || !std::isfinite(cy[i]) || !std::isfinite(cz[i]) || !std::isfinite(cw[i]))
+                    code[i] = std::uint16_t(outcode_non_finite | 0x7ffu);
         // Colour.
         if (u.lighting) {
             const lanes::V3 p = lanes::transform(u.model_view, {F::load(px), F::load(py), F::load(pz)});
