@@ -558,6 +558,34 @@ TEST_CASE("robustness: a fan whose clipped sliver snapping folds over its tip co
     }
 }
 
+TEST_CASE("robustness: a clipped sliver that snapping turned round is not drawn over its neighbour") {
+    // Found by fuzz_nice_fan: in a fan, triangle 7 (c, r7, r0) projects to
+    // a sliver along the diagonal less than 1/4 of a 1/256 pixel step wide;
+    // clipped by the near and far planes and snapped, its polygon turned
+    // clockwise and lay over triangle 0, covering pixel (2, 6) twice. A
+    // clipped polygon whose snapped winding is not its projection's
+    // (projected_winding) covers only what rounding gave it: degenerate.
+    const Frame fr{6, 22, {2, 2, 2, 18}};
+    const ClipVertex c = cv(3.36324024f, 3.36324024f, -5.95330763f, 2.0f);
+    const std::vector<ClipVertex> ring = {
+        cv(-0.46959427f, -0.46959427f, 0.836915553f, 0.278971851f),   cv(3.36660695f, -3.36660695f, 6.0f, 2.0f),
+        cv(1.60530412f, 1.60530412f, 2.86098886f, 0.953662932f),      cv(-3.36660695f, 3.36660695f, -2.5905242f, 2.0f),
+        cv(-0.0016833035f, 0.000797473243f, -0.003f, 0.001f),         cv(-0.0016833035f, 0.000340893632f, -0.003f, 0.001f),
+        cv(-0.0016833035f, -0.00109336642f, -0.003f, 0.001f),         cv(-0.0016833035f, -0.00168309803f, -0.003f, 0.001f)};
+    std::vector<ClipVertex> fan;
+    for (std::size_t i = 0; i < ring.size(); ++i) fan.insert(fan.end(), {c, ring[i], ring[(i + 1) % ring.size()]});
+    CHECK(scanrast::projected_winding(fan[21].position, fan[22].position, fan[23].position) == 1);
+    for (const Via via : vias) {
+        INFO(via_name(via));
+        const Drawn d = draw_list(fr, fan, no_cull(), via);
+        check_sound(d);
+        int twice = 0, once = 0;
+        for (int k : d.count) twice += k > 1, once += k == 1;
+        CHECK(twice == 0);
+        CHECK(once >= 8);
+    }
+}
+
 TEST_CASE("robustness: random thin triangles through the clip planes never cover a pixel twice") {
     // Thin triangles along random lines through the viewport: one vertex
     // near the screen, two spread up to 1e5 NDC along the line (beyond the

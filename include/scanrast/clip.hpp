@@ -225,18 +225,19 @@ inline bool exact_plane_intersection(const ClipPlane& k, const ClipPlane& p, con
 // edge shared by two triangles clips to the same point from both sides;
 // along an earlier clip plane, exactly as the point of the triangle on both
 // planes. Only where neither applies (rounding made the two ends share no
-// line, or the planes cut the triangle along the same line) is the edge
-// interpolated, a + t (b - a) with t = d_in / (d_in - d_out) in [0, 1].
+// line, or the corner lies off the edge) is the edge interpolated, with
+// t = d_in / (d_in - d_out) in [0, 1], from its nearer end.
 // Either way the point is then put exactly onto the plane, so rounding
 // cannot leave it on the wrong side (at w <= 0, say).
 inline void clip_intersection(const ClipPlane& plane, int plane_index, const ClipPolygon& in, int i_in, double d_in,
                               int i_out, double d_out, ClipPolygon& out, const ClipVolume& volume) noexcept {
-    const double t = std::clamp(d_in / (d_in - d_out), 0.0, 1.0);
+    const double t = std::clamp(d_in / (d_in - d_out), 0.0, 1.0), t_out = std::clamp(-d_out / (d_in - d_out), 0.0, 1.0);
     const std::size_t ia = std::size_t(i_in), ib = std::size_t(i_out);
     const glm::dvec4 a = in.positions[ia], b = in.positions[ib];
     const auto edge = std::uint8_t(in.on_edge[ia] & in.on_edge[ib]);
     const auto planes = std::uint8_t(in.on_plane[ia] & in.on_plane[ib] & ~(1u << plane_index));
-    glm::dvec4 p = a + t * (b - a);
+    // From the nearer end: a + t (b - a) near b cancels when |a| >> |b|.
+    glm::dvec4 p = t <= 0.5 ? a + t * (b - a) : b + t_out * (a - b);
     const std::size_t k = std::size_t(out.count++);
     out.vertices[k] = lerp(in.vertices[ia], in.vertices[ib], float(t));
     const std::array<glm::vec4, 3> corners = {in.input[0].position, in.input[1].position, in.input[2].position};
@@ -262,12 +263,14 @@ inline void clip_intersection(const ClipPlane& plane, int plane_index, const Cli
         };
         if (detail::exact_plane_intersection(volume.planes[std::size_t(along)], plane, corners, q, c) && on_edge(q)) {
             p = q;
-            // The attributes at the same barycentric coordinates.
+            // The attributes at the same barycentric coordinates, as u + c1 (v - u)
+            // + c2 (w - u): exact where the three are equal (flat shading).
             const ClipVertex &u = in.input[0], &v = in.input[1], &w = in.input[2];
-            const float c0 = float(c.x), c1 = float(c.y), c2 = float(c.z);
-            out.vertices[k].colour = c0 * u.colour + c1 * v.colour + c2 * w.colour;
-            out.vertices[k].eye_position = c0 * u.eye_position + c1 * v.eye_position + c2 * w.eye_position;
-            out.vertices[k].eye_normal = c0 * u.eye_normal + c1 * v.eye_normal + c2 * w.eye_normal;
+            const float c1 = float(c.y), c2 = float(c.z);
+            ClipVertex& o = out.vertices[k];
+            o.colour = u.colour + c1 * (v.colour - u.colour) + c2 * (w.colour - u.colour);
+            o.eye_position = u.eye_position + c1 * (v.eye_position - u.eye_position) + c2 * (w.eye_position - u.eye_position);
+            o.eye_normal = u.eye_normal + c1 * (v.eye_normal - u.eye_normal) + c2 * (w.eye_normal - u.eye_normal);
         }
     }
     // Every point of the polygon has w >= min_clip_w once that plane has
@@ -286,6 +289,21 @@ inline void clip_intersection(const ClipPlane& plane, int plane_index, const Cli
     out.source[k] = -1;
     out.on_edge[k] = edge;
     out.on_plane[k] = std::uint8_t(planes | (1u << plane_index));
+}
+
+// The winding of a triangle's projection (its part in front of the eye):
+// the sign of det(h0, h1, h2) with h = (x, y, w), computed exactly (each
+// product of three floats as two doubles). +1 counter-clockwise, -1
+// clockwise, 0 seen edge-on. Its clipped polygon winds the same way;
+// where snapping its vertices turned it round (a sliver thinner than the
+// 1/256 pixel grid), the snapped polygon covers only what rounding gave it.
+inline int projected_winding(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c) noexcept {
+    detail::Expansion<16> d;
+    const auto term = [&](float u, float v, float w, double sign) { d.add_product(sign * double(u) * double(v), double(w)); };
+    term(a.x, b.y, c.w, 1), term(a.x, b.w, c.y, -1), term(a.y, b.x, c.w, -1);
+    term(a.y, b.w, c.x, 1), term(a.w, b.x, c.y, 1), term(a.w, b.y, c.x, -1);
+    const double v = d.value();
+    return v > 0.0 ? 1 : v < 0.0 ? -1 : 0;
 }
 
 // Sutherland-Hodgman: clips the polygon against one plane.

@@ -184,6 +184,10 @@ void draw_triangle(BasicFramebuffer<Colour>& fb, const TriangleContext& ctx, Cli
     }
     // (Clipping keeps every vertex finite; were one not, the polygon is degenerate.)
     const Fan fan = finite ? fan_pieces(x, y, poly.count) : Fan{};
+    if (fan.winding != projected_winding(a.position, b.position, c.position)) {  // turned round by snapping
+        ++stats.degenerate;
+        return;
+    }
     if (fan.folded) {
         FoldedPolygon folded;
         const SetupStatus s = setup_folded(in.data(), x, y, poly.count, fan, ctx.viewport, ctx.scissor, ctx.cull,

@@ -140,6 +140,10 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
         push_vertex(c.pool, x[q], y[q], window_depth(n.ndc.z), n.inv_w, poly.vertices[q], d.uniforms.per_pixel);
     }
     const Fan fan = finite ? fan_pieces(x, y, poly.count) : Fan{};
+    if (fan.winding != projected_winding(v[0].position, v[1].position, v[2].position)) {  // turned round by snapping
+        ++c.stats.degenerate;
+        return;
+    }
     if (fan.folded) {  // drawn by winding number, exactly as the reference does (draw_triangle)
         std::array<SetupInput, max_clip_vertices> in;
         for (int k = 0; k < poly.count; ++k) in[std::size_t(k)] = {perspective_divide(poly, k), &poly.vertices[std::size_t(k)]};
@@ -160,7 +164,7 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
         for (int k = 1; k + 1 < poly.count; ++k) {
             if (!(fan.keep & (1u << (k - 1)))) continue;
             const auto at = [&](int i) { return base + std::uint32_t((fan.apex + i) % poly.count); };
-            const SetupStatus s = bin_triangle(c, scissor, c.pool, at(0), at(k), at(k + 1), base, bands);
+            const SetupStatus s = bin_triangle(c, scissor, c.pool, at(0), at(k), at(k + 1), at(0), bands);
             any_visible |= s == SetupStatus::visible;
             any_culled |= s == SetupStatus::culled;
         }
