@@ -250,18 +250,21 @@ inline void clip_intersection(const ClipPlane& plane, int plane_index, const Cli
         while (!(planes & (1u << along))) ++along;
         glm::dvec4 q;
         glm::dvec3 c;
-        // The corner must lie on the edge (a, b): where the ends' distances
-        // to this plane are rounding noise of the wrong sign (both ends on a
-        // line near w = 0, say), the true corner lies beyond them.
-        const glm::dvec4 ab = b - a;
-        int axis = 0;
-        for (int k2 = 1; k2 < 4; ++k2)
-            if (std::abs(ab[k2]) > std::abs(ab[axis])) axis = k2;
-        const auto on_edge = [&](const glm::dvec4& point) {
-            const double f = (point[axis] - a[axis]) / ab[axis];
-            return f >= -1e-9 && f <= 1.0 + 1e-9;
+        // The corner must lie on the edge (a, b), so inside the planes clipped
+        // before this one: where the ends' distances to this plane are
+        // rounding noise of the wrong sign (both ends on a line near w = 0,
+        // say), the true corner lies beyond them.
+        const auto inside_earlier = [&](const glm::dvec4& point) {
+            const double size = std::max({std::abs(point.x), std::abs(point.y), std::abs(point.z), std::abs(point.w)});
+            for (int j = 0; j < plane_index; ++j) {
+                const ClipPlane& e = volume.planes[std::size_t(j)];
+                const double scale = std::abs(e.normal.x) + std::abs(e.normal.y) + std::abs(e.normal.z) + std::abs(e.normal.w);
+                if (e.distance(point) < -1e-9 * scale * size) return false;
+            }
+            return true;
         };
-        if (detail::exact_plane_intersection(volume.planes[std::size_t(along)], plane, corners, q, c) && on_edge(q)) {
+        if (detail::exact_plane_intersection(volume.planes[std::size_t(along)], plane, corners, q, c) &&
+            inside_earlier(q)) {
             p = q;
             // The attributes at the same barycentric coordinates, as u + c1 (v - u)
             // + c2 (w - u): exact where the three are equal (flat shading).

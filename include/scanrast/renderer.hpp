@@ -54,12 +54,15 @@ struct FastDraw {
     VertexArrays vertices;
 };
 
+// One binned triangle in 16 bytes: its vertices, counter-clockwise, in the
+// draw's vertex arrays or the chunk's pool (or, for a folded polygon, the
+// index of its FoldedPolygon in v[0]), and which of the three flat shading
+// takes its colour from.
 struct TriRecord {
-    const FastDraw* draw;
-    const VertexArrays* source;  // null: v[0] indexes the chunk's folds
-    std::uint32_t v[3];          // counter-clockwise
-    std::uint32_t provoking;  // the vertex whose colour flat shading uses
+    std::uint32_t v[3];
+    std::uint32_t flags;  // kind | provoking slot << 2
 };
+inline constexpr std::uint32_t record_mesh = 0, record_pool = 1, record_folded = 2;
 
 struct TriChunk {
     const FastDraw* draw = nullptr;
@@ -80,6 +83,26 @@ inline void push_vertex(VertexArrays& a, std::int64_t x, std::int64_t y, float z
                          c.eye_normal.z});
 }
 
+// Binning of a visible triangle (its facing settled, ccw its winding) into
+// the bands its bounding box meets.
+inline void bin_visible(TriChunk& c, const PixelRect& scissor, const VertexArrays& src, std::uint32_t i0,
+                        std::uint32_t i1, std::uint32_t i2, bool ccw, std::uint32_t provoking, int bands) {
+    const PackedVertex &v0 = src.v[i0], &v1 = src.v[i1], &v2 = src.v[i2];
+    const auto [xmin, xmax] = std::minmax({v0.x, v1.x, v2.x});
+    const auto [ymin, ymax] = std::minmax({v0.y, v1.y, v2.y});
+    // Pixel centres within [min, max] of the snapped vertices (x >> 8 is floor(x / 256)).
+    const PixelRect box = intersect({(xmin + 255) >> subpixel_bits, (ymin + 255) >> subpixel_bits,
+                                     (xmax >> subpixel_bits) + 1, (ymax >> subpixel_bits) + 1},
+                                    scissor);
+    if (box.empty()) return;
+    const std::uint32_t v[3] = {i0, ccw ? i1 : i2, ccw ? i2 : i1};
+    const std::uint32_t slot = provoking == v[0] ? 0u : provoking == v[1] ? 1u : 2u;
+    const auto r = std::uint32_t(c.records.size());
+    c.records.push_back({{v[0], v[1], v[2]}, (&src == &c.pool ? record_pool : record_mesh) | slot << 2});
+    const int b0 = box.y0 / band_rows, b1 = std::min(bands - 1, (box.y1 - 1) / band_rows);
+    for (int b = b0; b <= b1; ++b) c.bins[std::size_t(b)].push_back(r);
+}
+
 // Facing, zero area and binning of one triangle, as setup_triangle decides them.
 inline SetupStatus bin_triangle(TriChunk& c, const PixelRect& scissor, const VertexArrays& src, std::uint32_t i0,
                                 std::uint32_t i1, std::uint32_t i2, std::uint32_t provoking, int bands) {
@@ -91,16 +114,7 @@ inline SetupStatus bin_triangle(TriChunk& c, const PixelRect& scissor, const Ver
     const bool front = (c.draw->front_face == FrontFace::ccw) == ccw;
     if ((c.draw->cull == CullMode::back && !front) || (c.draw->cull == CullMode::front && front))
         return SetupStatus::culled;
-    const auto [xmin, xmax] = std::minmax({x0, x1, x2});
-    const auto [ymin, ymax] = std::minmax({y0, y1, y2});
-    const PixelRect box = intersect({int(ceil_div(xmin, subpixel_one)), int(ceil_div(ymin, subpixel_one)),
-                                     int(floor_div(xmax, subpixel_one)) + 1, int(floor_div(ymax, subpixel_one)) + 1},
-                                    scissor);
-    if (box.empty()) return SetupStatus::visible;
-    const auto r = std::uint32_t(c.records.size());
-    c.records.push_back({c.draw, &src, {i0, ccw ? i1 : i2, ccw ? i2 : i1}, provoking});
-    const int b0 = box.y0 / band_rows, b1 = std::min(bands - 1, (box.y1 - 1) / band_rows);
-    for (int b = b0; b <= b1; ++b) c.bins[std::size_t(b)].push_back(r);
+    bin_visible(c, scissor, src, i0, i1, i2, ccw, provoking, bands);
     return SetupStatus::visible;
 }
 
@@ -151,7 +165,7 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
         const SetupStatus s = setup_folded(in.data(), x, y, poly.count, fan, vp, scissor, d.cull, d.front_face, f);
         if (s == SetupStatus::visible && !f.bounds.empty()) {
             const auto r = std::uint32_t(c.records.size());
-            c.records.push_back({c.draw, nullptr, {std::uint32_t(c.folds.size()), 0, 0}, 0});
+            c.records.push_back({{std::uint32_t(c.folds.size()), 0, 0}, record_folded});
             c.folds.push_back(f);
             const int b0 = f.bounds.y0 / band_rows, b1 = std::min(bands - 1, (f.bounds.y1 - 1) / band_rows);
             for (int b = b0; b <= b1; ++b) c.bins[std::size_t(b)].push_back(r);
@@ -239,7 +253,7 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
             ++culled;
             continue;
         }
-        bin_triangle(c, scissor, va, i[0], i[1], i[2], i[2], bands);  // visible: its facing is settled
+        bin_visible(c, scissor, va, i[0], i[1], i[2], area > 0, i[2], bands);  // its facing is settled
         ++rasterized;
     }
     c.stats.triangles_in += t - c.begin;
@@ -395,29 +409,31 @@ public:
                 const detail::TriChunk& ch = chunks_[c];
                 const PixelRect clip = intersect(chunk_scissor_[c], {0, y0, width, y1});
                 const detail::BandTarget bt{colour, depth, width, height, clip};
+                const detail::FastDraw& draw = *ch.draw;
+                const detail::VertexUniforms* lit = draw.uniforms.per_pixel ? &draw.uniforms : nullptr;
                 for (const std::uint32_t r : ch.bins[b]) {
                     const detail::TriRecord& rec = ch.records[r];
-                    if (rec.source == nullptr) {
-                        detail::rasterize_folded(ch.folds[rec.v[0]], *rec.draw, bt, band_counts[b]);
+                    const std::uint32_t kind = rec.flags & 3u;
+                    if (kind == detail::record_folded) {
+                        detail::rasterize_folded(ch.folds[rec.v[0]], draw, bt, band_counts[b]);
                         continue;
                     }
-                    const detail::VertexArrays& s = *rec.source;
+                    const detail::VertexArrays& s = kind == detail::record_pool ? ch.pool : draw.vertices;
                     detail::FastTriangle t;
                     for (int k = 0; k < 3; ++k) {
                         const std::uint32_t j = rec.v[k];
                         const detail::PackedVertex& pv = s.v[j];
                         t.x[k] = pv.x, t.y[k] = pv.y, t.z[k] = pv.z, t.inv_w[k] = pv.inv_w;
                         t.r[k] = pv.r, t.g[k] = pv.g, t.b[k] = pv.b;
-                        if (rec.draw->uniforms.per_pixel) {
+                        if (lit) {
                             const detail::EyeVertex& e = s.eye[j];
                             const float a[6] = {e.px, e.py, e.pz, e.nx, e.ny, e.nz};
                             for (int q = 0; q < 6; ++q) t.eye[q][k] = a[q];
                         }
                     }
-                    const detail::PackedVertex& pr = s.v[rec.provoking];
-                    const float provoking[3] = {pr.r, pr.g, pr.b};
-                    const detail::ShadeCounts n = detail::rasterize_band(
-                        t, rec.draw->raster, provoking, bt, rec.draw->uniforms.per_pixel ? &rec.draw->uniforms : nullptr);
+                    const std::uint32_t slot = rec.flags >> 2;
+                    const float provoking[3] = {t.r[slot], t.g[slot], t.b[slot]};
+                    const detail::ShadeCounts n = detail::rasterize_band(t, draw.raster, provoking, bt, lit);
                     band_counts[b].fragments += n.fragments;
                     band_counts[b].passed += n.passed;
                 }

@@ -80,6 +80,31 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::uint64_t n = tris.size() / 3;
     // Rounding w (ndc, z, 1) to float moves a vertex's NDC position by a
     // relative 1e-7 or so; R > 1.0001 keeps the square around the viewport.
+    // It can also turn a sliver of the fan round, and snapping to 1/256
+    // pixel can move a vertex (one clipping made, say) across a neighbour's
+    // edge: then what is drawn does not tile the square, and coverage is not
+    // counted. The fan tiles where every triangle, as drawn (clipped and
+    // snapped), winds counter-clockwise without folding over itself.
+    bool tiles = true;
+    const scanrast::ClipVolume volume =
+        scanrast::clip_volume(target.viewport.x, target.viewport.y, target.viewport.width, target.viewport.height);
+    for (std::size_t i = 0; i < tris.size() && tiles; i += 3) {
+        const scanrast::ClipVertex &a = tris[i], &b = tris[i + 1], &d = tris[i + 2];
+        tiles = scanrast::projected_winding(a.position, b.position, d.position) > 0;
+        const std::uint32_t codes[3] = {scanrast::outcode(volume, a.position), scanrast::outcode(volume, b.position),
+                                        scanrast::outcode(volume, d.position)};
+        if (codes[0] & codes[1] & codes[2]) continue;
+        const scanrast::ClipPolygon poly =
+            scanrast::clip_triangle(volume, a, b, d, (codes[0] | codes[1] | codes[2]) & scanrast::clip_planes_mask);
+        std::int64_t x[scanrast::max_clip_vertices], y[scanrast::max_clip_vertices];
+        for (int k = 0; k < poly.count; ++k) {
+            const scanrast::NdcVertex n = scanrast::perspective_divide(poly, k);
+            x[k] = scanrast::snap_to_fixed_clamped(n.ndc.x, target.viewport.x, target.viewport.width);
+            y[k] = scanrast::snap_to_fixed_clamped(n.ndc.y, target.viewport.y, target.viewport.height);
+        }
+        const scanrast::Fan f = scanrast::fan_pieces(x, y, poly.count);
+        tiles = tiles && (poly.count < 3 || f.winding == 0 || (f.winding > 0 && !f.folded && f.keep == (1u << (poly.count - 2)) - 1u));
+    }
 
     scanrast::Framebuffer ref = target.make();
     std::vector<int> count(std::size_t(target.width) * std::size_t(target.height), 0);
@@ -92,6 +117,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             const int k = count[std::size_t(y) * std::size_t(target.width) + std::size_t(x)];
             const std::string at = "(" + std::to_string(x) + ", " + std::to_string(y) + ") covered " +
                                    std::to_string(k) + " times";
+            if (!tiles) continue;
             fuzz::check(k <= 1, "a pixel covered more than once by the fan", at);
             if (inside && target.in_scissor(x, y)) fuzz::check(k == 1, "a pixel of the fan not covered", at);
         }
@@ -112,6 +138,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             fuzz::check(a == b, "the paths cover a pixel differently",
                         "(" + std::to_string(x) + ", " + std::to_string(y) + ")");
         }
-    if (inside) fuzz::check(rs.fragments_shaded == std::uint64_t(target.scissor_area()), "fan fragments != pixels");
+    if (inside && tiles)
+        fuzz::check(rs.fragments_shaded == std::uint64_t(target.scissor_area()), "fan fragments != pixels");
     return 0;
 }
