@@ -431,8 +431,10 @@ public:
                             for (int q = 0; q < 6; ++q) t.eye[q][k] = a[q];
                         }
                     }
-                    const std::uint32_t slot = rec.flags >> 2;
-                    const float provoking[3] = {t.r[slot], t.g[slot], t.b[slot]};
+                    // From the vertex array (not from t, just written: a wide load of
+                    // narrow stores would wait for them).
+                    const detail::PackedVertex& pr = s.v[rec.v[rec.flags >> 2]];
+                    const float provoking[3] = {pr.r, pr.g, pr.b};
                     const detail::ShadeCounts n = detail::rasterize_band(t, draw.raster, provoking, bt, lit);
                     band_counts[b].fragments += n.fragments;
                     band_counts[b].passed += n.passed;
