@@ -18,6 +18,14 @@
 #include "fast_vertex.hpp"
 #include "simd.hpp"
 
+// The per-pixel helpers of the span loops must be inlined into them: a call
+// passes the lanes through memory.
+#if defined(__GNUC__)
+#define SCANRAST_LANE_INLINE [[gnu::always_inline]] inline
+#else
+#define SCANRAST_LANE_INLINE inline
+#endif
+
 namespace scanrast::detail {
 
 // A triangle as the band rasterizer takes it: counter-clockwise, snapped,
@@ -93,7 +101,7 @@ struct ShadeCounts {
 };
 
 // The colour of lanes at barycentrics l1, l2, packed to RGBA8.
-inline simd::I colour_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
+SCANRAST_LANE_INLINE simd::I colour_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
     using simd::F;
     using simd::I;
     const auto attr = [&](int a) { return simd::fmadd(l2, p.d2[a], simd::fmadd(l1, p.d1[a], p.base[a])); };
@@ -122,14 +130,14 @@ inline simd::I colour_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
     return ri | gi.shl<8>() | bi.shl<16>() | I::set1(std::int32_t(0xff000000u));
 }
 
-inline simd::F depth_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
+SCANRAST_LANE_INLINE simd::F depth_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
     return simd::clamp01(simd::fmadd(l2, p.d2[0], simd::fmadd(l1, p.d1[0], p.base[0])));
 }
 
 // Shades lanes [x, x + width) of row `row` (memory row) given coverage `cover`
 // and barycentrics l1, l2.
 template <DepthFunc Func>
-inline void shade_lanes(const BandTarget& bt, const LanePlanes& p, const RasterState& s, int x, int row, simd::M cover,
+SCANRAST_LANE_INLINE void shade_lanes(const BandTarget& bt, const LanePlanes& p, const RasterState& s, int x, int row, simd::M cover,
                         simd::F l1, simd::F l2, ShadeCounts& counts) {
     using simd::F;
     using simd::M;
