@@ -397,6 +397,9 @@ public:
         std::uint32_t clear_value;
         std::memcpy(&clear_value, &clear_px, 4);
         pool_.parallel_for(std::size_t(bands), [&](std::size_t b) {
+            // Counted here and stored once: neighbouring bands' counts share a
+            // cache line, and threads updating them per triangle would fight over it.
+            detail::ShadeCounts counts;
             const int y0 = int(b) * detail::band_rows, y1 = std::min(height, y0 + detail::band_rows);
             if (has_clear_) {
                 // Window rows [y0, y1) are memory rows [H - y1, H - y0).
@@ -415,7 +418,7 @@ public:
                     const detail::TriRecord& rec = ch.records[r];
                     const std::uint32_t kind = rec.flags & 3u;
                     if (kind == detail::record_folded) {
-                        detail::rasterize_folded(ch.folds[rec.v[0]], draw, bt, band_counts[b]);
+                        detail::rasterize_folded(ch.folds[rec.v[0]], draw, bt, counts);
                         continue;
                     }
                     const detail::VertexArrays& s = kind == detail::record_pool ? ch.pool : draw.vertices;
@@ -436,10 +439,11 @@ public:
                     const detail::PackedVertex& pr = s.v[rec.v[rec.flags >> 2]];
                     const float provoking[3] = {pr.r, pr.g, pr.b};
                     const detail::ShadeCounts n = detail::rasterize_band(t, draw.raster, provoking, bt, lit);
-                    band_counts[b].fragments += n.fragments;
-                    band_counts[b].passed += n.passed;
+                    counts.fragments += n.fragments;
+                    counts.passed += n.passed;
                 }
             }
+            band_counts[b] = counts;
         });
         const auto t3 = std::chrono::steady_clock::now();
         const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
