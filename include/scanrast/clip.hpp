@@ -141,21 +141,6 @@ inline Expansion<8> exact_distance(const ClipPlane& plane, const glm::vec4& p) n
     return d;
 }
 
-template <std::size_t N, std::size_t A, std::size_t B>
-Expansion<N> product(const Expansion<A>& a, const Expansion<B>& b) noexcept {
-    Expansion<N> r;
-    for (std::size_t i = 0; i < a.count; ++i)
-        for (std::size_t j = 0; j < b.count; ++j) r.add_product(a.terms[i], b.terms[j]);
-    return r;
-}
-template <std::size_t N, std::size_t A, std::size_t B>
-Expansion<N> difference(const Expansion<A>& a, const Expansion<B>& b) noexcept {
-    Expansion<N> r;
-    for (std::size_t i = 0; i < a.count; ++i) r.add(a.terms[i]);
-    for (std::size_t i = 0; i < b.count; ++i) r.add(-b.terms[i]);
-    return r;
-}
-
 // Where input edge (a, b) meets the plane: (d_b a - d_a b) / (d_b - d_a),
 // each coordinate's numerator and the denominator summed exactly, so the
 // point is right to a rounding even when a and b are 1e38 apart and it lies

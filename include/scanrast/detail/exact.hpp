@@ -61,4 +61,20 @@ struct Expansion {
     }
 };
 
+// The exact product and difference of two expansions.
+template <std::size_t N, std::size_t A, std::size_t B>
+Expansion<N> product(const Expansion<A>& a, const Expansion<B>& b) noexcept {
+    Expansion<N> r;
+    for (std::size_t i = 0; i < a.count; ++i)
+        for (std::size_t j = 0; j < b.count; ++j) r.add_product(a.terms[i], b.terms[j]);
+    return r;
+}
+template <std::size_t N, std::size_t A, std::size_t B>
+Expansion<N> difference(const Expansion<A>& a, const Expansion<B>& b) noexcept {
+    Expansion<N> r;
+    for (std::size_t i = 0; i < a.count; ++i) r.add(a.terms[i]);
+    for (std::size_t i = 0; i < b.count; ++i) r.add(-b.terms[i]);
+    return r;
+}
+
 }  // namespace scanrast::detail
