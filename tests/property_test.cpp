@@ -19,6 +19,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support.hpp"
+
 #include <scanrast/scanrast.hpp>
 
 #include <glm/glm.hpp>
@@ -41,23 +43,7 @@ using scanrast::Rgba8;
 using scanrast::Stats;
 using scanrast::Viewport;
 
-// splitmix64
-class Rng {
-public:
-    explicit Rng(std::uint64_t seed) : state_(seed) {}
-    std::uint64_t next() {
-        std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
-    double uniform() { return double(next() >> 11) * 0x1.0p-53; }
-    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-    int below(int n) { return int(next() % std::uint64_t(n)); }
-
-private:
-    std::uint64_t state_;
-};
+using test_support::Rng;
 
 std::string hex(std::uint64_t v) {
     char b[24];

@@ -17,6 +17,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support.hpp"
+
 #include <scanrast/io/raw.hpp>
 #include <scanrast/scanrast.hpp>
 
@@ -52,23 +54,7 @@ constexpr float inf_f = std::numeric_limits<float>::infinity();
 constexpr float max_f = std::numeric_limits<float>::max();
 constexpr float denorm_f = std::numeric_limits<float>::denorm_min();
 
-// splitmix64: the same cases for a seed with every compiler and library.
-class Rng {
-public:
-    explicit Rng(std::uint64_t seed) : state_(seed) {}
-    std::uint64_t next() {
-        std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
-    double uniform() { return double(next() >> 11) * 0x1.0p-53; }
-    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-    int below(int n) { return int(next() % std::uint64_t(n)); }
-
-private:
-    std::uint64_t state_;
-};
+using test_support::Rng;
 
 ClipVertex cv(float x, float y, float z, float w, glm::vec4 colour = glm::vec4(1.0f)) {
     ClipVertex v;

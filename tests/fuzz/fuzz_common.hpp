@@ -173,6 +173,19 @@ inline bool same_stats(const scanrast::Stats& a, const scanrast::Stats& b, bool 
            (!compare_passed || a.fragments_passed == b.fragments_passed);
 }
 
+// One path's result: its Stats and the framebuffer (canaries, depth range).
+inline void check_drawn(const scanrast::Stats& s, std::uint64_t triangles, const Target& t,
+                        const scanrast::Framebuffer& fb, const char* path) {
+    check_stats(s, triangles, t, path);
+    check_framebuffer(t, fb, path);
+}
+
+// The two paths counted alike (fragments passed only where compare_passed).
+inline void check_same_stats(const scanrast::Stats& reference, const scanrast::Stats& fast, bool compare_passed = true) {
+    check(same_stats(reference, fast, compare_passed), "the paths' Stats differ",
+          "reference " + stats_string(reference) + "; fast " + stats_string(fast));
+}
+
 // Every fragment the reference shades: inside the scissor, with finite
 // values; counts fragments per pixel.
 struct CheckingShader {

@@ -93,12 +93,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     p.options.path = scanrast::Path::fast;
     const scanrast::Stats rs = scanrast::draw(ref, mesh, pr);
     const scanrast::Stats fs = scanrast::draw(fast, mesh, p);
-    fuzz::check_stats(rs, std::uint64_t(nt), target, "reference");
-    fuzz::check_stats(fs, std::uint64_t(nt), target, "fast path");
-    fuzz::check_framebuffer(target, ref, "reference");
-    fuzz::check_framebuffer(target, fast, "fast path");
-    fuzz::check(fuzz::same_stats(rs, fs), "the paths' Stats differ",
-                "reference " + fuzz::stats_string(rs) + "; fast " + fuzz::stats_string(fs));
+    fuzz::check_drawn(rs, std::uint64_t(nt), target, ref, "reference");
+    fuzz::check_drawn(fs, std::uint64_t(nt), target, fast, "fast path");
+    fuzz::check_same_stats(rs, fs);
     const scanrast::Rgba8 clear = scanrast::to_rgba8(fuzz::clear_colour);
     for (int y = 0; y < target.height; ++y)
         for (int x = 0; x < target.width; ++x) {

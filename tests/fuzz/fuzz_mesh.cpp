@@ -220,14 +220,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             continue;
         }
         fuzz::check(!threw, "good input was refused", std::string(name) + ": " + what);
-        fuzz::check_stats(s, ni / 3, target, name);
-        fuzz::check_framebuffer(target, fb, name);
+        fuzz::check_drawn(s, ni / 3, target, fb, name);
         static scanrast::Stats reference;
         if (path == scanrast::Path::reference)
             reference = s;
         else
-            fuzz::check(fuzz::same_stats(reference, s, !p.options.depth_test), "the paths' Stats differ",
-                        "reference " + fuzz::stats_string(reference) + "; fast " + fuzz::stats_string(s));
+            fuzz::check_same_stats(reference, s, !p.options.depth_test);
     }
     return 0;
 }

@@ -39,17 +39,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::vector<int> count(std::size_t(target.width) * std::size_t(target.height), 0);
     const scanrast::Stats rs = scanrast::draw_triangles(ref, std::span<const scanrast::ClipVertex>(tris), o,
                                                         fuzz::CheckingShader{&target, &count});
-    fuzz::check_stats(rs, n, target, "reference");
-    fuzz::check_framebuffer(target, ref, "reference");
+    fuzz::check_drawn(rs, n, target, ref, "reference");
 
     scanrast::Framebuffer fast = target.make();
     const scanrast::Stats fs = fuzz::draw_fast(fast, tris, o);
-    fuzz::check_stats(fs, n, target, "fast path");
-    fuzz::check_framebuffer(target, fast, "fast path");
+    fuzz::check_drawn(fs, n, target, fast, "fast path");
 
     // The depth test may decide differently within the depth tolerance (1e-6).
-    fuzz::check(fuzz::same_stats(rs, fs, !o.depth_test), "the paths' Stats differ",
-                "reference " + fuzz::stats_string(rs) + "; fast " + fuzz::stats_string(fs));
+    fuzz::check_same_stats(rs, fs, !o.depth_test);
     if (ownership) {
         for (int y = 0; y < target.height; ++y)
             for (int x = 0; x < target.width; ++x) {
