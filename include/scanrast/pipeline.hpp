@@ -172,26 +172,12 @@ void draw_triangle(BasicFramebuffer<Colour>& fb, const TriangleContext& ctx, Cli
         ++stats.outside;
         return;
     }
-    std::array<SetupInput, max_clip_vertices> in;
-    std::int64_t x[max_clip_vertices], y[max_clip_vertices];
-    bool finite = true;
-    for (int k = 0; k < poly.count; ++k) {
-        const std::size_t i = std::size_t(k);
-        in[i] = {perspective_divide(poly, k), &poly.vertices[i]};
-        finite = finite && all_finite(in[i].ndc.ndc) && std::isfinite(in[i].ndc.inv_w);
-        x[i] = finite ? snap_to_fixed_clamped(in[i].ndc.ndc.x, ctx.viewport.x, ctx.viewport.width) : 0;
-        y[i] = finite ? snap_to_fixed_clamped(in[i].ndc.ndc.y, ctx.viewport.y, ctx.viewport.height) : 0;
-    }
-    // (Clipping keeps every vertex finite; were one not, the polygon is degenerate.)
-    const Fan fan = finite ? fan_pieces(x, y, poly.count) : Fan{};
-    if (fan.winding != projected_winding(a.position, b.position, c.position)) {  // turned round by snapping
-        ++stats.degenerate;
-        return;
-    }
+    const SnappedPolygon sp = snap_polygon(poly, ctx.viewport);
+    const Fan& fan = sp.fan;
     if (fan.folded) {
         FoldedPolygon folded;
-        const SetupStatus s = setup_folded(in.data(), x, y, poly.count, fan, ctx.viewport, ctx.scissor, ctx.cull,
-                                           ctx.front_face, folded);
+        const SetupStatus s = setup_folded(sp.in.data(), sp.x, sp.y, poly.count, fan, ctx.viewport, ctx.scissor,
+                                           ctx.cull, ctx.front_face, folded);
         if (s == SetupStatus::visible) {
             FragmentCounts n;
             for_each_folded_pixel(folded, folded.bounds, [&](const TriangleSetup& t, int px, int py) {
@@ -206,7 +192,7 @@ void draw_triangle(BasicFramebuffer<Colour>& fb, const TriangleContext& ctx, Cli
     bool any_visible = false, any_culled = false;
     for (int k = 1; k + 1 < poly.count; ++k) {  // the polygon as a fan
         if (!(fan.keep & (1u << (k - 1)))) continue;
-        const auto at = [&](int i) { return in[std::size_t((fan.apex + i) % poly.count)]; };
+        const auto at = [&](int i) { return sp.in[std::size_t((fan.apex + i) % poly.count)]; };
         const SetupStatus s = rasterize_piece(at(0), at(k), at(k + 1));
         any_visible |= s == SetupStatus::visible;
         any_culled |= s == SetupStatus::culled;

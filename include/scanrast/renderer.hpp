@@ -83,6 +83,14 @@ inline void push_vertex(VertexArrays& a, std::int64_t x, std::int64_t y, float z
                          c.eye_normal.z});
 }
 
+// Adds a record to the chunk and to the bins of the bands its pixel rows [box.y0, box.y1) meet.
+inline void add_record(TriChunk& c, const TriRecord& rec, const PixelRect& box, int bands) {
+    const auto r = std::uint32_t(c.records.size());
+    c.records.push_back(rec);
+    const int b0 = box.y0 / band_rows, b1 = std::min(bands - 1, (box.y1 - 1) / band_rows);
+    for (int b = b0; b <= b1; ++b) c.bins[std::size_t(b)].push_back(r);
+}
+
 // Binning of a visible triangle (its facing settled, ccw its winding) into
 // the bands its bounding box meets.
 inline void bin_visible(TriChunk& c, const PixelRect& scissor, const VertexArrays& src, std::uint32_t i0,
@@ -97,10 +105,7 @@ inline void bin_visible(TriChunk& c, const PixelRect& scissor, const VertexArray
     if (box.empty()) return;
     const std::uint32_t v[3] = {i0, ccw ? i1 : i2, ccw ? i2 : i1};
     const std::uint32_t slot = provoking == v[0] ? 0u : provoking == v[1] ? 1u : 2u;
-    const auto r = std::uint32_t(c.records.size());
-    c.records.push_back({{v[0], v[1], v[2]}, (&src == &c.pool ? record_pool : record_mesh) | slot << 2});
-    const int b0 = box.y0 / band_rows, b1 = std::min(bands - 1, (box.y1 - 1) / band_rows);
-    for (int b = b0; b <= b1; ++b) c.bins[std::size_t(b)].push_back(r);
+    add_record(c, {{v[0], v[1], v[2]}, (&src == &c.pool ? record_pool : record_mesh) | slot << 2}, box, bands);
 }
 
 // Facing, zero area and binning of one triangle, as setup_triangle decides them.
@@ -143,45 +148,31 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
     }
     const Viewport& vp = d.uniforms.viewport;
     const auto base = std::uint32_t(c.pool.v.size());
-    bool finite = true;
-    std::int64_t x[max_clip_vertices], y[max_clip_vertices];
+    const SnappedPolygon sp = snap_polygon(poly, vp);
+    const Fan& fan = sp.fan;
     for (int k = 0; k < poly.count; ++k) {
         const std::size_t q = std::size_t(k);
-        const NdcVertex n = perspective_divide(poly, k);
-        finite = finite && all_finite(n.ndc) && std::isfinite(n.inv_w);
-        x[q] = finite ? snap_to_fixed_clamped(n.ndc.x, vp.x, vp.width) : 0;
-        y[q] = finite ? snap_to_fixed_clamped(n.ndc.y, vp.y, vp.height) : 0;
-        push_vertex(c.pool, x[q], y[q], window_depth(n.ndc.z), n.inv_w, poly.vertices[q], d.uniforms.per_pixel);
-    }
-    const Fan fan = finite ? fan_pieces(x, y, poly.count) : Fan{};
-    if (fan.winding != projected_winding(v[0].position, v[1].position, v[2].position)) {  // turned round by snapping
-        ++c.stats.degenerate;
-        return;
+        push_vertex(c.pool, sp.x[q], sp.y[q], window_depth(sp.in[q].ndc.ndc.z), sp.in[q].ndc.inv_w, poly.vertices[q],
+                    d.uniforms.per_pixel);
     }
     if (fan.folded) {  // drawn by winding number, exactly as the reference does (draw_triangle)
-        std::array<SetupInput, max_clip_vertices> in;
-        for (int k = 0; k < poly.count; ++k) in[std::size_t(k)] = {perspective_divide(poly, k), &poly.vertices[std::size_t(k)]};
         FoldedPolygon f;
-        const SetupStatus s = setup_folded(in.data(), x, y, poly.count, fan, vp, scissor, d.cull, d.front_face, f);
+        const SetupStatus s = setup_folded(sp.in.data(), sp.x, sp.y, poly.count, fan, vp, scissor, d.cull, d.front_face, f);
         if (s == SetupStatus::visible && !f.bounds.empty()) {
-            const auto r = std::uint32_t(c.records.size());
-            c.records.push_back({{std::uint32_t(c.folds.size()), 0, 0}, record_folded});
+            add_record(c, {{std::uint32_t(c.folds.size()), 0, 0}, record_folded}, f.bounds, bands);
             c.folds.push_back(f);
-            const int b0 = f.bounds.y0 / band_rows, b1 = std::min(bands - 1, (f.bounds.y1 - 1) / band_rows);
-            for (int b = b0; b <= b1; ++b) c.bins[std::size_t(b)].push_back(r);
         }
         ++(s == SetupStatus::visible ? c.stats.rasterized : s == SetupStatus::culled ? c.stats.culled : c.stats.degenerate);
         return;
     }
     bool any_visible = false, any_culled = false;
-    if (finite)
-        for (int k = 1; k + 1 < poly.count; ++k) {
-            if (!(fan.keep & (1u << (k - 1)))) continue;
-            const auto at = [&](int i) { return base + std::uint32_t((fan.apex + i) % poly.count); };
-            const SetupStatus s = bin_triangle(c, scissor, c.pool, at(0), at(k), at(k + 1), at(0), bands);
-            any_visible |= s == SetupStatus::visible;
-            any_culled |= s == SetupStatus::culled;
-        }
+    for (int k = 1; k + 1 < poly.count; ++k) {
+        if (!(fan.keep & (1u << (k - 1)))) continue;
+        const auto at = [&](int i) { return base + std::uint32_t((fan.apex + i) % poly.count); };
+        const SetupStatus s = bin_triangle(c, scissor, c.pool, at(0), at(k), at(k + 1), at(0), bands);
+        any_visible |= s == SetupStatus::visible;
+        any_culled |= s == SetupStatus::culled;
+    }
     ++(any_visible ? c.stats.rasterized : any_culled ? c.stats.culled : c.stats.degenerate);
 }
 

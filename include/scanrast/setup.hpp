@@ -196,6 +196,31 @@ struct SetupInput {
     const ClipVertex* vertex;
 };
 
+// A clipped polygon projected and snapped as setup does it, and how it is to
+// be drawn; both paths take it from here, so they draw the same pieces.
+struct SnappedPolygon {
+    std::array<SetupInput, max_clip_vertices> in;  // point into the polygon's vertices
+    std::int64_t x[max_clip_vertices], y[max_clip_vertices];
+    Fan fan;  // nothing to draw (keep 0, not folded) where the polygon is degenerate
+};
+inline SnappedPolygon snap_polygon(const ClipPolygon& poly, const Viewport& viewport) noexcept {
+    SnappedPolygon s;
+    bool finite = true;
+    for (int k = 0; k < poly.count; ++k) {
+        const std::size_t i = std::size_t(k);
+        s.in[i] = {perspective_divide(poly, k), &poly.vertices[i]};
+        finite = finite && detail::all_finite(s.in[i].ndc.ndc) && std::isfinite(s.in[i].ndc.inv_w);
+        s.x[i] = finite ? snap_to_fixed_clamped(s.in[i].ndc.ndc.x, viewport.x, viewport.width) : 0;
+        s.y[i] = finite ? snap_to_fixed_clamped(s.in[i].ndc.ndc.y, viewport.y, viewport.height) : 0;
+    }
+    // Clipping keeps every vertex finite; were one not, the polygon is degenerate. A polygon whose
+    // snapped winding is not its projection's was turned round by snapping: degenerate too.
+    if (finite) s.fan = fan_pieces(s.x, s.y, poly.count);
+    if (s.fan.winding != projected_winding(poly.input[0].position, poly.input[1].position, poly.input[2].position))
+        s.fan = Fan{};
+    return s;
+}
+
 // Sets up one triangle. `scissor` is the pixel rectangle that may be
 // written (the viewport within the framebuffer). NDC x and y must lie
 // within the guard band (clipping sees to that); values beyond it are
