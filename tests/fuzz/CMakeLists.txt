@@ -6,12 +6,15 @@
 #   SCANRAST_BUILD_FUZZERS (clang only): fuzz_NAME, built with libFuzzer,
 #     AddressSanitizer and UndefinedBehaviorSanitizer; ctest test fuzz_NAME
 #     (label "fuzz") fuzzes it for SCANRAST_FUZZ_SECONDS, starting from the
-#     seed corpus, keeping what it finds in the build directory
+#     seed corpus with the random seed SCANRAST_FUZZ_SEED (fixed, so that a
+#     failing run can be repeated exactly; 0: a new seed each run), keeping
+#     what it finds in the build directory
 #     (fuzz/corpus/NAME) and writing a crashing input to fuzz/artifacts/.
 #     By hand: build/DIR/fuzz/fuzz_NAME build/DIR/fuzz/corpus/NAME tests/fuzz/corpus/NAME
 
 set(SCANRAST_FUZZ_TARGETS raw_pipeline nice_fan clipper mesh differential)
 set(SCANRAST_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz_NAME ctest test fuzzes")
+set(SCANRAST_FUZZ_SEED 1 CACHE STRING "libFuzzer's -seed for the fuzz_NAME ctest tests (0: random)")
 
 set(_fuzz_build_fuzzers OFF)
 if(SCANRAST_BUILD_FUZZERS)
@@ -43,7 +46,7 @@ foreach(name IN LISTS SCANRAST_FUZZ_TARGETS)
     set(artifacts "${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name}")
     file(MAKE_DIRECTORY "${found}" "${artifacts}")
     add_test(NAME fuzz_${name}
-      COMMAND fuzz_${name} -max_total_time=${SCANRAST_FUZZ_SECONDS} -max_len=1024 -print_final_stats=1
+      COMMAND fuzz_${name} -max_total_time=${SCANRAST_FUZZ_SECONDS} -seed=${SCANRAST_FUZZ_SEED} -max_len=1024 -print_final_stats=1
               -artifact_prefix=${artifacts}/ "${found}" "${seeds}")
     set_tests_properties(fuzz_${name} PROPERTIES LABELS "fuzz"
       TIMEOUT 600

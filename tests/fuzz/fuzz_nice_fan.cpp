@@ -102,8 +102,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             x[k] = scanrast::snap_to_fixed_clamped(n.ndc.x, target.viewport.x, target.viewport.width);
             y[k] = scanrast::snap_to_fixed_clamped(n.ndc.y, target.viewport.y, target.viewport.height);
         }
+        // Flat (every vertex on one line: no pixels), or a counter-clockwise
+        // fan of pieces of positive area. A polygon of zero area that is not
+        // flat is a bowtie: snapping turned part of it round, and its
+        // neighbours overlap where it folded.
+        bool flat = true;
+        for (int k = 1; k + 1 < poly.count; ++k)
+            flat = flat && (x[k] - x[0]) * (y[k + 1] - y[0]) == (x[k + 1] - x[0]) * (y[k] - y[0]);
         const scanrast::Fan f = scanrast::fan_pieces(x, y, poly.count);
-        tiles = tiles && (poly.count < 3 || f.winding == 0 || (f.winding > 0 && !f.folded && f.keep == (1u << (poly.count - 2)) - 1u));
+        tiles = tiles && (poly.count < 3 || flat ||
+                          (f.winding > 0 && !f.folded && f.keep == (1u << (poly.count - 2)) - 1u));
     }
 
     scanrast::Framebuffer ref = target.make();
