@@ -4,7 +4,10 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <random>
 #include <string>
 
@@ -180,6 +183,31 @@ TEST_CASE("simd::pow holds its stated error bound") {
     for (int i = 0; i < simd::width; ++i) y0[i] = 5.0f;
     simd::pow(simd::F::load(x0), simd::F::load(y0)).store(out);
     CHECK(out[0] == 0.0f);  // 0^y = 0
+}
+
+TEST_CASE("simd::pack_rgba8 saturates each channel and orders the bytes r, g, b, a") {
+    namespace simd = scanrast::detail::simd;
+    std::mt19937 rng(11);
+    std::uniform_int_distribution<std::int32_t> any(-70000, 70000), byte(-2, 257);
+    for (int it = 0; it < 2000; ++it) {
+        alignas(64) std::int32_t c[3][simd::width];
+        for (auto& channel : c)
+            for (int i = 0; i < simd::width; ++i) channel[i] = it % 2 ? any(rng) : byte(rng);
+        alignas(64) std::int32_t out[simd::width];
+        simd::pack_rgba8(simd::I::load(c[0]), simd::I::load(c[1]), simd::I::load(c[2])).store(out);
+        for (int i = 0; i < simd::width; ++i) {
+            // Memory order r, g, b, a: the bytes of an Rgba8.
+            std::uint8_t p[4];
+            std::memcpy(p, out + i, 4);
+            const auto sat = [](std::int32_t v) { return std::uint8_t(std::clamp(v, 0, 255)); };
+            CAPTURE(it);
+            CAPTURE(i);
+            CHECK(p[0] == sat(c[0][i]));
+            CHECK(p[1] == sat(c[1][i]));
+            CHECK(p[2] == sat(c[2][i]));
+            CHECK(p[3] == 255);
+        }
+    }
 }
 
 TEST_CASE("Renderer: bad input is refused before anything is drawn") {

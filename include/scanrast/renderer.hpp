@@ -396,8 +396,10 @@ public:
                 // Window rows [y0, y1) are memory rows [H - y1, H - y0).
                 const std::size_t from = std::size_t(height - y1) * std::size_t(width);
                 const std::size_t to = std::size_t(height - y0) * std::size_t(width);
-                std::fill(colour + from, colour + to, clear_value);
-                std::fill(depth + from, depth + to, clear_depth_);
+                std::uint32_t depth_bits;
+                std::memcpy(&depth_bits, &clear_depth_, 4);
+                detail::fill_words(colour + from, clear_value, to - from);
+                detail::fill_words(depth + from, depth_bits, to - from);
             }
             for (std::size_t c = 0; c < nchunks; ++c) {
                 const detail::TriChunk& ch = chunks_[c];

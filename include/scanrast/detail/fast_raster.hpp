@@ -10,7 +10,6 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
-#include <new>
 
 #include "../framebuffer.hpp"
 #include "../raster.hpp"
@@ -124,10 +123,8 @@ SCANRAST_LANE_INLINE simd::I colour_lanes(const LanePlanes& p, simd::F l1, simd:
             r = r * inv_q, g = g * inv_q, b = b * inv_q;
         }
     }
-    const F k = F::set1(255.0f);
-    const I ri = simd::round_to_int(simd::clamp01(r) * k), gi = simd::round_to_int(simd::clamp01(g) * k),
-            bi = simd::round_to_int(simd::clamp01(b) * k);
-    return ri | gi.shl<8>() | bi.shl<16>() | I::set1(std::int32_t(0xff000000u));
+    const F k = F::set1(255.0f);  // the pack saturates: no clamp to [0, 1] first
+    return simd::pack_rgba8(simd::round_to_int(r * k), simd::round_to_int(g * k), simd::round_to_int(b * k));
 }
 
 SCANRAST_LANE_INLINE simd::F depth_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
@@ -207,6 +204,74 @@ inline void shade_tile(const BandTarget& bt, const LanePlanes& p, const RasterSt
     }
 }
 
+// The span loop of a large triangle (not lit per pixel): each row's exact
+// span (row_span), its attributes from the barycentrics at its first pixel
+// (in double) plus a step per pixel, lanes aligned in memory (the first
+// and last vector of a span masked), colour packed with saturation.
+template <DepthFunc Func>
+inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::int64_t area, const PixelRect& box,
+                        const RasterState& s, const float provoking[3], const BandTarget& bt, ShadeCounts& counts) {
+    using simd::F;
+    using simd::I;
+    using simd::M;
+    constexpr int N = simd::width;
+    const bool perspective = s.interpolation == Interpolation::perspective, flat = s.shading == Shading::flat;
+    const bool divide = perspective && !flat, depth_test = s.depth_test, depth_write = s.depth_write;
+    // The planes z, q, 255 r q, 255 g q, 255 b q at the three vertices.
+    double v[5][3];
+    for (int i = 0; i < 3; ++i) {
+        const double q = perspective ? double(t.inv_w[i]) : 1.0;
+        v[0][i] = t.z[i], v[1][i] = q;
+        v[2][i] = 255.0 * double(t.r[i]) * q, v[3][i] = 255.0 * double(t.g[i]) * q, v[4][i] = 255.0 * double(t.b[i]) * q;
+    }
+    const double inv_area = 1.0 / double(area);
+    const double dl1 = double(e[1].a) * inv_area, dl2 = double(e[2].a) * inv_area;  // barycentrics per pixel in x
+    F step[5];
+    for (int a = 0; a < 5; ++a) step[a] = F::set1(float((v[a][1] - v[a][0]) * dl1 + (v[a][2] - v[a][0]) * dl2));
+    const I flat_rgba = simd::pack_rgba8(simd::round_to_int(F::set1(provoking[0] * 255.0f)),
+                                         simd::round_to_int(F::set1(provoking[1] * 255.0f)),
+                                         simd::round_to_int(F::set1(provoking[2] * 255.0f)));
+    const F lanes = F::set1(float(N));
+    TriangleSetup ts;
+    ts.bounds = box;
+    for (int i = 0; i < 3; ++i) ts.edges[std::size_t(i)] = e[i];
+    Span span;
+    for (int py = box.y0; py < box.y1; ++py) {
+        if (!row_span(ts, py, span)) continue;
+        const double l1 = double(e[1](span.x0, py)) * inv_area, l2 = double(e[2](span.x0, py)) * inv_area;
+        F at[5];
+        for (int a = 0; a < 5; ++a) at[a] = F::set1(float(v[a][0] + l1 * (v[a][1] - v[a][0]) + l2 * (v[a][2] - v[a][0])));
+        const std::size_t row = std::size_t(bt.height - 1 - py) * std::size_t(bt.width);
+        std::uint32_t* colour = bt.colour + row;
+        float* depth = bt.depth + row;
+        // The first vector starts at the pixel whose address is a multiple of the vector's size.
+        const int lead = int(reinterpret_cast<std::uintptr_t>(colour + span.x0) / sizeof(std::uint32_t) % unsigned(N));
+        counts.fragments += std::uint64_t(span.x1 - span.x0);
+        F k = F::ramp() - F::set1(float(lead));  // each lane's distance from the span's first pixel
+        M cover = M::first(span.x1 - span.x0 + lead) & ~M::first(lead);
+        for (int x = span.x0 - lead; x < span.x1; x += N, k = k + lanes, cover = M::first(span.x1 - x)) {
+            M pass = cover;
+            if (depth_test) {
+                const F z = simd::clamp01(simd::fmadd(k, step[0], at[0]));
+                pass = pass & depth_pass<Func>(z, F::load(depth + x, cover));
+                if (!pass.any()) continue;
+                if (depth_write) z.store(depth + x, pass);
+            }
+            counts.passed += unsigned(std::popcount(pass.bits()));
+            I rgba = flat_rgba;
+            if (!flat) {
+                F r = simd::fmadd(k, step[2], at[2]), g = simd::fmadd(k, step[3], at[3]), b = simd::fmadd(k, step[4], at[4]);
+                if (divide) {
+                    const F inv_q = simd::rcp(simd::fmadd(k, step[1], at[1]));
+                    r = r * inv_q, g = g * inv_q, b = b * inv_q;
+                }
+                rgba = simd::pack_rgba8(simd::round_to_int(r), simd::round_to_int(g), simd::round_to_int(b));
+            }
+            rgba.store(colour + x, pass);
+        }
+    }
+}
+
 template <DepthFunc Func>
 ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, const float provoking[3],
                                 const BandTarget& bt, const VertexUniforms* lit) {
@@ -228,11 +293,6 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
                                     bt.clip);
     if (box.empty()) return counts;
     if (xmax - xmin <= small_triangle_extent && ymax - ymin <= small_triangle_extent) {
-        // The planes are set up at the first covered pixel: many tiny
-        // triangles cover none.
-        alignas(LanePlanes) unsigned char storage[sizeof(LanePlanes)];
-        const LanePlanes* p = nullptr;
-        F inv_area_f = F::set1(0.0f);
         // Every edge value inside the box fits in int32: test pixels in lanes.
         std::int32_t step_x[3], step_y[3];
         std::int32_t row0[3];
@@ -262,30 +322,44 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
         }
         const I r0 = I::ramp() * I::set1(step_x[0]), r1 = I::ramp() * I::set1(step_x[1]),
                 r2 = I::ramp() * I::set1(step_x[2]);
-        for (int py = box.y0; py < box.y1; ++py) {
-            const std::int32_t dy = py - box.y0;
-            const int row = bt.height - 1 - py;
-            for (int x = box.x0; x < box.x1; x += N) {
-                const std::int32_t dx = x - box.x0;
-                const I e0 = I::set1(row0[0] + step_x[0] * dx + step_y[0] * dy) + r0;
-                const I e1 = I::set1(row0[1] + step_x[1] * dx + step_y[1] * dy) + r1;
-                const I e2 = I::set1(row0[2] + step_x[2] * dx + step_y[2] * dy) + r2;
-                const I zero = I::set1(0);
-                const M cover = (e0 >= zero) & (e1 >= zero) & (e2 >= zero) & M::first(box.x1 - x);
-                if (!cover.any()) continue;
-                if (!p) {
-                    p = new (storage) LanePlanes(t, s, provoking, lit);
-                    inv_area_f = F::set1(float(1.0 / double(area)));
+        int py = box.y0, x = box.x0 - N;
+        I e1, e2;
+        M cover;
+        // Advances (x, py) to the next vector of the box that covers a pixel.
+        const auto next = [&] {
+            for (;;) {
+                x += N;
+                if (x >= box.x1) {
+                    x = box.x0;
+                    if (++py >= box.y1) return false;
                 }
-                // Undo the bias for the barycentrics: E = (E + bias) - bias.
-                const F l1 = simd::to_float(e1 - I::set1(std::int32_t(e[1].bias))) * inv_area_f;
-                const F l2 = simd::to_float(e2 - I::set1(std::int32_t(e[2].bias))) * inv_area_f;
-                shade_lanes<Func>(bt, *p, s, x, row, cover, l1, l2, counts);
+                const std::int32_t dx = x - box.x0, dy = py - box.y0;
+                const I e0 = I::set1(row0[0] + step_x[0] * dx + step_y[0] * dy) + r0;
+                e1 = I::set1(row0[1] + step_x[1] * dx + step_y[1] * dy) + r1;
+                e2 = I::set1(row0[2] + step_x[2] * dx + step_y[2] * dy) + r2;
+                const I zero = I::set1(0);
+                cover = (e0 >= zero) & (e1 >= zero) & (e2 >= zero) & M::first(box.x1 - x);
+                if (cover.any()) return true;
             }
-        }
+        };
+        // The planes are set up at the first covered pixel (many tiny
+        // triangles cover none), in a local that stays in registers.
+        if (!next()) return counts;
+        const LanePlanes planes(t, s, provoking, lit);
+        const F inv_area = F::set1(float(1.0 / double(area)));
+        do {
+            // Undo the bias for the barycentrics: E = (E + bias) - bias.
+            const F l1 = simd::to_float(e1 - I::set1(std::int32_t(e[1].bias))) * inv_area;
+            const F l2 = simd::to_float(e2 - I::set1(std::int32_t(e[2].bias))) * inv_area;
+            shade_lanes<Func>(bt, planes, s, x, bt.height - 1 - py, cover, l1, l2, counts);
+        } while (next());
         return counts;
     }
     // Large: the exact span per row, then lanes along it.
+    if (!lit) {
+        shade_spans<Func>(t, e, area, box, s, provoking, bt, counts);
+        return counts;
+    }
     const LanePlanes p(t, s, provoking, lit);
     const double inv_area = 1.0 / double(area);
     const F step1 = F::set1(float(double(e[1].a) * inv_area)), step2 = F::set1(float(double(e[2].a) * inv_area));

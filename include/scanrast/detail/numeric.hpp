@@ -60,4 +60,17 @@ inline void require_finite(const glm::mat4& m, const char* what) {
     if (!all_finite(m)) throw error(std::string(what) + " has a NaN or infinite element");
 }
 
+// Fills n 32-bit words at p with `value`. On x86-64 with `rep stosd`:
+// the processor's fast-string protocol writes whole cache lines without
+// first reading them (a loop of stores reads every line of a buffer it
+// clears from memory), which halves a frame clear's memory traffic.
+inline void fill_words(void* p, std::uint32_t value, std::size_t n) noexcept {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+    asm volatile("rep stosl" : "+D"(p), "+c"(n) : "a"(value) : "memory");
+#else
+    auto* w = static_cast<std::uint32_t*>(p);
+    for (std::size_t i = 0; i < n; ++i) w[i] = value;
+#endif
+}
+
 }  // namespace scanrast::detail

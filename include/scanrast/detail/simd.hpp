@@ -123,6 +123,22 @@ inline I truncate_to_int(F a) { return {_mm512_cvttps_epi32(a.v)}; }
 inline F to_float(I a) { return {_mm512_cvtepi32_ps(a.v)}; }
 inline I as_int(F a) { return {_mm512_castps_si512(a.v)}; }
 inline F as_float(I a) { return {_mm512_castsi512_ps(a.v)}; }
+// RGBA8 pixels (r | g << 8 | b << 16 | 255 << 24) from int lanes, each
+// channel saturated to [0, 255].
+inline I pack_rgba8(I r, I g, I b) {
+#if defined(__AVX512BW__)
+    // Within each 128-bit lane: bytes r0-3 b0-3 g0-3 a0-3, then reordered by pixel.
+    const __m512i rb = _mm512_packs_epi32(r.v, b.v), ga = _mm512_packs_epi32(g.v, _mm512_set1_epi32(255));
+    const __m512i order =
+        _mm512_broadcast_i32x4(_mm_setr_epi8(0, 8, 4, 12, 1, 9, 5, 13, 2, 10, 6, 14, 3, 11, 7, 15));
+    return {_mm512_shuffle_epi8(_mm512_packus_epi16(rb, ga), order)};
+#else
+    const __m512i lo = _mm512_setzero_si512(), hi = _mm512_set1_epi32(255);
+    const auto sat = [&](__m512i c) { return _mm512_min_epi32(_mm512_max_epi32(c, lo), hi); };
+    return {_mm512_or_si512(_mm512_or_si512(sat(r.v), _mm512_slli_epi32(sat(g.v), 8)),
+                            _mm512_or_si512(_mm512_slli_epi32(sat(b.v), 16), _mm512_set1_epi32(std::int32_t(0xff000000u))))};
+#endif
+}
 struct D {
     __m512d v;
     static D set1(double x) { return {_mm512_set1_pd(x)}; }
@@ -208,6 +224,13 @@ inline I truncate_to_int(F a) { return {_mm256_cvttps_epi32(a.v)}; }
 inline F to_float(I a) { return {_mm256_cvtepi32_ps(a.v)}; }
 inline I as_int(F a) { return {_mm256_castps_si256(a.v)}; }
 inline F as_float(I a) { return {_mm256_castsi256_ps(a.v)}; }
+inline I pack_rgba8(I r, I g, I b) {
+    // Within each 128-bit lane: bytes r0-3 b0-3 g0-3 a0-3, then reordered by pixel.
+    const __m256i rb = _mm256_packs_epi32(r.v, b.v), ga = _mm256_packs_epi32(g.v, _mm256_set1_epi32(255));
+    const __m256i order = _mm256_setr_epi8(0, 8, 4, 12, 1, 9, 5, 13, 2, 10, 6, 14, 3, 11, 7, 15, 0, 8, 4, 12, 1, 9,
+                                           5, 13, 2, 10, 6, 14, 3, 11, 7, 15);
+    return {_mm256_shuffle_epi8(_mm256_packus_epi16(rb, ga), order)};
+}
 struct D {
     __m256d v;
     static D set1(double x) { return {_mm256_set1_pd(x)}; }
@@ -308,6 +331,13 @@ struct I {
 inline I round_to_int(F a) { return {_mm_cvtps_epi32(a.v)}; }
 inline I truncate_to_int(F a) { return {_mm_cvttps_epi32(a.v)}; }
 inline F to_float(I a) { return {_mm_cvtepi32_ps(a.v)}; }
+inline I pack_rgba8(I r, I g, I b) {
+    // Bytes r0-3 b0-3 g0-3 a0-3 (saturating packs), then interleaved by
+    // pixel with two unpacks (SSE2 has no byte shuffle).
+    const __m128i x = _mm_packus_epi16(_mm_packs_epi32(r.v, b.v), _mm_packs_epi32(g.v, _mm_set1_epi32(255)));
+    const __m128i y = _mm_unpacklo_epi8(x, _mm_srli_si128(x, 8));  // r0 g0 r1 g1 .. b0 a0 b1 a1 ..
+    return {_mm_unpacklo_epi16(y, _mm_srli_si128(y, 8))};
+}
 inline I as_int(F a) { return {_mm_castps_si128(a.v)}; }
 inline F as_float(I a) { return {_mm_castsi128_ps(a.v)}; }
 struct D {
@@ -402,6 +432,10 @@ inline F as_float(I a) {
     float f;
     std::memcpy(&f, &a.v, 4);
     return {f};
+}
+inline I pack_rgba8(I r, I g, I b) {
+    const auto sat = [](std::int32_t c) { return std::uint32_t(c < 0 ? 0 : c > 255 ? 255 : c); };
+    return {std::int32_t(sat(r.v) | sat(g.v) << 8 | sat(b.v) << 16 | 0xff000000u)};
 }
 struct D {
     double v;
