@@ -10,6 +10,7 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <scanrast/scanrast.hpp>
 
@@ -208,6 +209,41 @@ TEST_CASE("simd::pack_rgba8 saturates each channel and orders the bytes r, g, b,
             CHECK(p[3] == 255);
         }
     }
+}
+
+TEST_CASE("simd::store_records8 and simd::load_vec3 move lanes to and from records") {
+    namespace simd = scanrast::detail::simd;
+    constexpr int N = simd::width;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(-100.0f, 100.0f);
+    alignas(64) float rows[8][N];
+    simd::F lanes[8];
+    for (int r = 0; r < 8; ++r) {
+        for (int i = 0; i < N; ++i) rows[r][i] = u(rng);
+        lanes[r] = simd::F::load(rows[r]);
+    }
+    std::vector<float> records(8 * N + 8, -1.0f);  // one record past the end must stay
+    simd::store_records8(lanes, records.data());
+    for (int i = 0; i < N; ++i)
+        for (int r = 0; r < 8; ++r) {
+            CAPTURE(i);
+            CAPTURE(r);
+            CHECK(records[std::size_t(8 * i + r)] == rows[r][i]);
+        }
+    for (int k = 8 * N; k < 8 * N + 8; ++k) CHECK(records[std::size_t(k)] == -1.0f);
+
+    std::vector<float> xyz(3 * N);
+    for (float& f : xyz) f = u(rng);
+    simd::F x, y, z;
+    simd::load_vec3(xyz.data(), x, y, z);
+    alignas(64) float out[3][N];
+    x.store(out[0]), y.store(out[1]), z.store(out[2]);
+    for (int i = 0; i < N; ++i)
+        for (int c = 0; c < 3; ++c) {
+            CAPTURE(i);
+            CAPTURE(c);
+            CHECK(out[c][i] == xyz[std::size_t(3 * i + c)]);
+        }
 }
 
 TEST_CASE("Renderer: bad input is refused before anything is drawn") {

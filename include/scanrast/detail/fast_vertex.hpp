@@ -8,6 +8,7 @@
 // error of simd::pow.
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -187,15 +188,24 @@ inline void fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u, std::si
         const std::size_t n = std::min<std::size_t>(N, end - base);
         // Structure of arrays from the mesh's arrays of structures; the last
         // vertex pads a short batch.
-        for (std::size_t i = 0; i < std::size_t(N); ++i) {
-            const glm::vec3 p = mesh.positions[base + std::min(i, n - 1)];
-            px[i] = p.x, py[i] = p.y, pz[i] = p.z;
-        }
-        if (u.lighting) {
-            for (std::size_t i = 0; i < std::size_t(N); ++i) {
-                const glm::vec3 nn = mesh.normals.empty() ? glm::vec3(0.0f) : mesh.normals[base + std::min(i, n - 1)];
-                nx[i] = nn.x, ny[i] = nn.y, nz[i] = nn.z;
+        const auto load = [&](const std::vector<glm::vec3>& a, float* x, float* y, float* z) {
+            if (n == std::size_t(N)) {
+                F vx, vy, vz;
+                simd::load_vec3(&a[base].x, vx, vy, vz);
+                vx.store(x), vy.store(y), vz.store(z);
+                return;
             }
+            for (std::size_t i = 0; i < std::size_t(N); ++i) {
+                const glm::vec3 p = a[base + std::min(i, n - 1)];
+                x[i] = p.x, y[i] = p.y, z[i] = p.z;
+            }
+        };
+        load(mesh.positions, px, py, pz);
+        if (u.lighting) {
+            if (mesh.normals.empty())
+                for (std::size_t i = 0; i < std::size_t(N); ++i) nx[i] = ny[i] = nz[i] = 0.0f;
+            else
+                load(mesh.normals, nx, ny, nz);
         } else {
             for (std::size_t i = 0; i < std::size_t(N); ++i) {
                 const glm::vec3 c = mesh.colours.empty() ? fallback : mesh.colours[base + std::min(i, n - 1)];
@@ -220,7 +230,7 @@ inline void fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u, std::si
         inv_w.store(iws);
         simd::clamp01(simd::fmadd(F::load(cz) / w, F::set1(0.5f), F::set1(0.5f))).store(zs);
         // Snap (as snap_to_fixed) and outcode (as outcode), in double lanes.
-        alignas(64) std::uint16_t code[N];
+        alignas(64) std::uint32_t code[N];
         for (int h = 0; h < N; h += DW) {
             (D::load_float(ndcx + h) * D::set1(sx) + D::set1(ox)).store_rounded(xs + h);
             (D::load_float(ndcy + h) * D::set1(sy) + D::set1(oy)).store_rounded(ys + h);
@@ -242,14 +252,14 @@ inline void fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u, std::si
             for (int b = 0; b < 8; ++b) low |= spread_bits(bits[b]) << b;
             for (int b = 8; b < 11; ++b) high |= spread_bits(bits[b]) << (b - 8);
             for (int j = 0; j < DW; ++j)
-                code[h + j] = std::uint16_t(((low >> (8 * j)) & 0xffu) | (((high >> (8 * j)) & 0xffu) << 8));
+                code[h + j] = std::uint32_t(((low >> (8 * j)) & 0xffu) | (((high >> (8 * j)) & 0xffu) << 8));
         }
         if (!(simd::is_finite(F::load(cx)) & simd::is_finite(F::load(cy)) & simd::is_finite(F::load(cz)) &
               simd::is_finite(w))
                  .all())
             for (std::size_t i = 0; i < std::size_t(N); ++i)
                 if (!std::isfinite(cx[i]) || !std::isfinite(cy[i]) || !std::isfinite(cz[i]) || !std::isfinite(cw[i]))
-                    code[i] = std::uint16_t(outcode_non_finite | 0x7ffu);
+                    code[i] = outcode_non_finite | 0x7ffu;
         // Colour.
         if (u.lighting) {
             const lanes::V3 p = lanes::transform(u.model_view, {F::load(px), F::load(py), F::load(pz)});
@@ -272,8 +282,12 @@ inline void fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u, std::si
             simd::clamp01(F::load(ug)).store(gs);
             simd::clamp01(F::load(ub)).store(bs);
         }
-        PackedVertex* dst = out.v.data() + base;
-        for (int i = 0; i < N; ++i) dst[i] = {xs[i], ys[i], zs[i], iws[i], rs[i], gs[i], bs[i], code[i]};
+        // Structure of arrays back to PackedVertex records (fields in this order), N at once.
+        static_assert(offsetof(PackedVertex, y) == 4 && offsetof(PackedVertex, code) == 28);
+        const F rows[8] = {simd::as_float(simd::I::load(xs)), simd::as_float(simd::I::load(ys)), F::load(zs),
+                           F::load(iws), F::load(rs), F::load(gs), F::load(bs),
+                           simd::as_float(simd::I::load(reinterpret_cast<const std::int32_t*>(code)))};
+        simd::store_records8(rows, out.v.data() + base);
     }
 }
 

@@ -139,6 +139,49 @@ inline I pack_rgba8(I r, I g, I b) {
                             _mm512_or_si512(_mm512_slli_epi32(sat(b.v), 16), _mm512_set1_epi32(std::int32_t(0xff000000u))))};
 #endif
 }
+// `width` records of eight 32-bit values: record i (at dst + 32 i bytes)
+// holds lane i of rows[0..7]. Per 128-bit lane, unpacks and shuffles make
+// 4 x 4 transposes; lane shuffles then pair each record's two halves.
+inline void store_records8(const F (&rows)[8], void* dst) {
+    __m512 t[8], u[8];
+    for (int k = 0; k < 4; ++k) {
+        t[2 * k] = _mm512_unpacklo_ps(rows[2 * k].v, rows[2 * k + 1].v);
+        t[2 * k + 1] = _mm512_unpackhi_ps(rows[2 * k].v, rows[2 * k + 1].v);
+    }
+    // u[j], u[4 + j]: values 0-3 and 4-7 of record 4 L + j, in 128-bit lane L.
+    for (int h = 0; h < 2; ++h) {
+        u[4 * h] = _mm512_shuffle_ps(t[4 * h], t[4 * h + 2], _MM_SHUFFLE(1, 0, 1, 0));
+        u[4 * h + 1] = _mm512_shuffle_ps(t[4 * h], t[4 * h + 2], _MM_SHUFFLE(3, 2, 3, 2));
+        u[4 * h + 2] = _mm512_shuffle_ps(t[4 * h + 1], t[4 * h + 3], _MM_SHUFFLE(1, 0, 1, 0));
+        u[4 * h + 3] = _mm512_shuffle_ps(t[4 * h + 1], t[4 * h + 3], _MM_SHUFFLE(3, 2, 3, 2));
+    }
+    float* out = static_cast<float*>(dst);
+    for (int j = 0; j < 4; j += 2) {  // records 4 L + j and 4 L + j + 1 in one vector
+        const __m512 a01 = _mm512_shuffle_f32x4(u[j], u[4 + j], _MM_SHUFFLE(1, 0, 1, 0));
+        const __m512 b01 = _mm512_shuffle_f32x4(u[j + 1], u[5 + j], _MM_SHUFFLE(1, 0, 1, 0));
+        const __m512 a23 = _mm512_shuffle_f32x4(u[j], u[4 + j], _MM_SHUFFLE(3, 2, 3, 2));
+        const __m512 b23 = _mm512_shuffle_f32x4(u[j + 1], u[5 + j], _MM_SHUFFLE(3, 2, 3, 2));
+        _mm512_storeu_ps(out + 8 * j, _mm512_shuffle_f32x4(a01, b01, _MM_SHUFFLE(2, 0, 2, 0)));
+        _mm512_storeu_ps(out + 8 * (4 + j), _mm512_shuffle_f32x4(a01, b01, _MM_SHUFFLE(3, 1, 3, 1)));
+        _mm512_storeu_ps(out + 8 * (8 + j), _mm512_shuffle_f32x4(a23, b23, _MM_SHUFFLE(2, 0, 2, 0)));
+        _mm512_storeu_ps(out + 8 * (12 + j), _mm512_shuffle_f32x4(a23, b23, _MM_SHUFFLE(3, 1, 3, 1)));
+    }
+}
+// Lanes x, y, z of `width` consecutive 3-float records at p (arrays of
+// glm::vec3), by two two-source permutes per component.
+inline void load_vec3(const float* p, F& x, F& y, F& z) {
+    const __m512 v0 = _mm512_loadu_ps(p), v1 = _mm512_loadu_ps(p + 16), v2 = _mm512_loadu_ps(p + 32);
+    const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    F* out[3] = {&x, &y, &z};
+    for (int c = 0; c < 3; ++c) {
+        // Element e = 3 i + c of the 48: from v0, v1 (e < 32), else from v2.
+        const __m512i e = _mm512_add_epi32(_mm512_mullo_epi32(lane, _mm512_set1_epi32(3)), _mm512_set1_epi32(c));
+        const __m512 low = _mm512_permutex2var_ps(v0, _mm512_and_si512(e, _mm512_set1_epi32(31)), v1);
+        const __mmask16 high = _mm512_cmpge_epi32_mask(e, _mm512_set1_epi32(32));
+        const __m512i from2 = _mm512_mask_sub_epi32(lane, high, e, _mm512_set1_epi32(16));  // 16 + (e - 32)
+        out[c]->v = _mm512_permutex2var_ps(low, from2, v2);
+    }
+}
 struct D {
     __m512d v;
     static D set1(double x) { return {_mm512_set1_pd(x)}; }
@@ -230,6 +273,26 @@ inline I pack_rgba8(I r, I g, I b) {
     const __m256i order = _mm256_setr_epi8(0, 8, 4, 12, 1, 9, 5, 13, 2, 10, 6, 14, 3, 11, 7, 15, 0, 8, 4, 12, 1, 9,
                                            5, 13, 2, 10, 6, 14, 3, 11, 7, 15);
     return {_mm256_shuffle_epi8(_mm256_packus_epi16(rb, ga), order)};
+}
+// `width` records of eight 32-bit values: record i holds lane i of rows[0..7].
+inline void store_records8(const F (&rows)[8], void* dst) {
+    __m256 t[8], u[8];
+    for (int k = 0; k < 4; ++k) {
+        t[2 * k] = _mm256_unpacklo_ps(rows[2 * k].v, rows[2 * k + 1].v);
+        t[2 * k + 1] = _mm256_unpackhi_ps(rows[2 * k].v, rows[2 * k + 1].v);
+    }
+    // u[j], u[4 + j]: values 0-3 and 4-7 of record 4 L + j, in 128-bit lane L.
+    for (int h = 0; h < 2; ++h) {
+        u[4 * h] = _mm256_shuffle_ps(t[4 * h], t[4 * h + 2], _MM_SHUFFLE(1, 0, 1, 0));
+        u[4 * h + 1] = _mm256_shuffle_ps(t[4 * h], t[4 * h + 2], _MM_SHUFFLE(3, 2, 3, 2));
+        u[4 * h + 2] = _mm256_shuffle_ps(t[4 * h + 1], t[4 * h + 3], _MM_SHUFFLE(1, 0, 1, 0));
+        u[4 * h + 3] = _mm256_shuffle_ps(t[4 * h + 1], t[4 * h + 3], _MM_SHUFFLE(3, 2, 3, 2));
+    }
+    float* out = static_cast<float*>(dst);
+    for (int j = 0; j < 4; ++j) {
+        _mm256_storeu_ps(out + 8 * j, _mm256_permute2f128_ps(u[j], u[4 + j], 0x20));
+        _mm256_storeu_ps(out + 8 * (4 + j), _mm256_permute2f128_ps(u[j], u[4 + j], 0x31));
+    }
 }
 struct D {
     __m256d v;
@@ -338,6 +401,18 @@ inline I pack_rgba8(I r, I g, I b) {
     const __m128i y = _mm_unpacklo_epi8(x, _mm_srli_si128(x, 8));  // r0 g0 r1 g1 .. b0 a0 b1 a1 ..
     return {_mm_unpacklo_epi16(y, _mm_srli_si128(y, 8))};
 }
+// `width` records of eight 32-bit values: record i holds lane i of rows[0..7].
+inline void store_records8(const F (&rows)[8], void* dst) {
+    float* out = static_cast<float*>(dst);
+    for (int h = 0; h < 2; ++h) {  // values 0-3, then 4-7: a 4 x 4 transpose each
+        __m128 r0 = rows[4 * h].v, r1 = rows[4 * h + 1].v, r2 = rows[4 * h + 2].v, r3 = rows[4 * h + 3].v;
+        _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+        _mm_storeu_ps(out + 4 * h, r0);
+        _mm_storeu_ps(out + 8 + 4 * h, r1);
+        _mm_storeu_ps(out + 16 + 4 * h, r2);
+        _mm_storeu_ps(out + 24 + 4 * h, r3);
+    }
+}
 inline I as_int(F a) { return {_mm_castps_si128(a.v)}; }
 inline F as_float(I a) { return {_mm_castsi128_ps(a.v)}; }
 struct D {
@@ -437,6 +512,9 @@ inline I pack_rgba8(I r, I g, I b) {
     const auto sat = [](std::int32_t c) { return std::uint32_t(c < 0 ? 0 : c > 255 ? 255 : c); };
     return {std::int32_t(sat(r.v) | sat(g.v) << 8 | sat(b.v) << 16 | 0xff000000u)};
 }
+inline void store_records8(const F (&rows)[8], void* dst) {
+    for (int r = 0; r < 8; ++r) std::memcpy(static_cast<char*>(dst) + 4 * r, &rows[r].v, 4);
+}
 struct D {
     double v;
     static D set1(double x) { return {x}; }
@@ -453,6 +531,16 @@ struct D {
 };
 inline D min(D a, D b) { return {b.v < a.v ? b.v : a.v}; }
 inline D max(D a, D b) { return {b.v > a.v ? b.v : a.v}; }
+#endif
+
+#if SCANRAST_SIMD_WIDTH != 16
+// Lanes x, y, z of `width` consecutive 3-float records at p.
+inline void load_vec3(const float* p, F& x, F& y, F& z) {
+    alignas(64) float a[3][width];
+    for (int i = 0; i < width; ++i)
+        for (int c = 0; c < 3; ++c) a[c][i] = p[3 * i + c];
+    x = F::load(a[0]), y = F::load(a[1]), z = F::load(a[2]);
+}
 #endif
 
 inline F clamp01(F a) { return min(max(a, F::set1(0.0f)), F::set1(1.0f)); }
