@@ -70,7 +70,8 @@ struct LanePlanes {
     bool perspective, flat_shaded;
     const VertexUniforms* lit;  // per-pixel shading: the lights and material, else null
 
-    LanePlanes(const FastTriangle& t, const RasterState& s, const float provoking[3], const VertexUniforms* lighting)
+    SCANRAST_LANE_INLINE LanePlanes(const FastTriangle& t, const RasterState& s, const float provoking[3],
+                                    const VertexUniforms* lighting)
         : perspective(s.interpolation == Interpolation::perspective),
           flat_shaded(s.shading == Shading::flat),
           lit(lighting) {
