@@ -17,6 +17,7 @@
 // pixel; colour agrees within 1/255 and depth within 1e-6.
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cstdint>
 #include <cstring>
@@ -207,30 +208,30 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
     const std::size_t vertex_count = d.mesh->positions.size();
     // Counted in locals: the records and bins written below could alias c.stats.
     std::uint64_t non_finite = 0, outside = 0, degenerate = 0, culled = 0, rasterized = 0;
-    std::size_t t = c.begin;
-    for (; t < c.end; ++t) {
+    // One triangle; false at an index out of range (binning stops there).
+    const auto one = [&](std::size_t t) {
         std::uint32_t i[3] = {idx[3 * t], idx[3 * t + 1], idx[3 * t + 2]};
         if (i[0] >= vertex_count || i[1] >= vertex_count || i[2] >= vertex_count) {
             // Checked here, where the indices are read anyway; flush() throws before any pixel changes.
             c.bad_index = 3 * t + (i[0] >= vertex_count ? 0 : i[1] >= vertex_count ? 1 : 2);
-            break;
+            return false;
         }
         const PackedVertex &v0 = vp[i[0]], &v1 = vp[i[1]], &v2 = vp[i[2]];
         const std::uint32_t any = v0.code | v1.code | v2.code;
         if (any != 0) {
             if (any & outcode_non_finite) {
                 ++non_finite;
-                continue;
+                return true;
             }
             if ((v0.code & v1.code & v2.code) != 0) {
                 ++outside;
-                continue;
+                return true;
             }
             const std::uint32_t crossing = any & clip_planes_mask;
             if (crossing != 0) {
                 ++c.stats.clipped;
                 clip_and_bin(c, scissor, i, crossing, bands);
-                continue;
+                return true;
             }
         }
         // The facing test first, here: most triangles of a closed mesh stop at it.
@@ -238,15 +239,69 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
                                   (std::int64_t(v2.x) - v0.x) * (std::int64_t(v1.y) - v0.y);
         if (area == 0) {
             ++degenerate;
-            continue;
+            return true;
         }
         if (cull_area_sign != 0 && (area > 0 ? 1 : -1) == cull_area_sign) {
             ++culled;
-            continue;
+            return true;
         }
         bin_visible(c, scissor, va, i[0], i[1], i[2], area > 0, i[2], bands);  // its facing is settled
         ++rasterized;
+        return true;
+    };
+    std::size_t t = c.begin;
+    // Groups of simd::width triangles: indices, the vertices' x, y and
+    // outcodes gathered, the facing test in double lanes (exact: snapped
+    // coordinates within the guard band are below 2^24 in magnitude, so the
+    // products are below 2^50). Culled and degenerate triangles stop there;
+    // the rest are binned in order, those with an outcode one by one.
+    constexpr int N = simd::width, DW = simd::double_width;
+    if (N >= 4 && vertex_count <= (std::size_t(1) << 28)) {  // index x 8 fits int32
+        using simd::I;
+        const auto* words = reinterpret_cast<const std::int32_t*>(vp);  // PackedVertex: 8 words
+        const I count = I::set1(std::int32_t(vertex_count)), zero = I::set1(0);
+        for (; t + std::size_t(N) <= c.end; t += std::size_t(N)) {
+            I ia, ib, ic;
+            simd::load_int3(reinterpret_cast<const std::int32_t*>(idx + 3 * t), ia, ib, ic);
+            // Indices of 2^31 and above read as negative here.
+            const simd::M in_range = (ia >= zero) & ~(ia >= count) & (ib >= zero) & ~(ib >= count) & (ic >= zero) &
+                                     ~(ic >= count);
+            if (!in_range.all()) break;  // the rest one by one, which finds the index and stops
+            const I ka = ia.shl<3>(), kb = ib.shl<3>(), kc = ic.shl<3>();
+            alignas(64) std::int32_t x[3][N], y[3][N], vi[3][N];
+            ia.store(vi[0]), ib.store(vi[1]), ic.store(vi[2]);
+            I::gather(words, ka).store(x[0]), I::gather(words, kb).store(x[1]), I::gather(words, kc).store(x[2]);
+            I::gather(words + 1, ka).store(y[0]), I::gather(words + 1, kb).store(y[1]),
+                I::gather(words + 1, kc).store(y[2]);
+            const I code = I::gather(words + 7, ka) | I::gather(words + 7, kb) | I::gather(words + 7, kc);
+            const std::uint32_t special = (code >= I::set1(1)).bits();
+            std::uint32_t pos = 0, neg = 0;
+            for (int h = 0; h < N; h += DW) {
+                using simd::D;
+                const D x0 = D::load_int(x[0] + h), y0 = D::load_int(y[0] + h);
+                const D area = (D::load_int(x[1] + h) - x0) * (D::load_int(y[2] + h) - y0) -
+                               (D::load_int(x[2] + h) - x0) * (D::load_int(y[1] + h) - y0);
+                pos |= (area > D::set1(0.0)) << h;
+                neg |= (area < D::set1(0.0)) << h;
+            }
+            const std::uint32_t lanes = N >= 32 ? ~0u : (1u << N) - 1u, plain = lanes & ~special;
+            const std::uint32_t nonzero = (pos | neg) & plain;
+            const std::uint32_t visible = cull_area_sign == 0 ? nonzero : (cull_area_sign < 0 ? pos : neg) & plain;
+            degenerate += unsigned(std::popcount(plain & ~nonzero));
+            culled += unsigned(std::popcount(nonzero & ~visible));
+            rasterized += unsigned(std::popcount(visible));
+            for (std::uint32_t b = visible | special; b != 0; b &= b - 1) {
+                const int k = std::countr_zero(b);
+                if (special >> k & 1u)
+                    one(t + std::size_t(k));  // its indices are in range
+                else
+                    bin_visible(c, scissor, va, std::uint32_t(vi[0][k]), std::uint32_t(vi[1][k]), std::uint32_t(vi[2][k]),
+                                (pos >> k & 1u) != 0, std::uint32_t(vi[2][k]), bands);
+            }
+        }
     }
+    for (; t < c.end; ++t)
+        if (!one(t)) break;
     c.stats.triangles_in += t - c.begin;
     c.stats.dropped_non_finite += non_finite;
     c.stats.outside += outside;

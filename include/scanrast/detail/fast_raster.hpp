@@ -166,8 +166,9 @@ inline bool depth_pass_one(float incoming, float stored) {
     else return true;
 }
 
-// A tiny triangle's whole bounding box in one vector: lane i is pixel
-// (x0 + i % tile_width, y0 + i / tile_width). The lanes compute exactly what
+// A tiny triangle's bounding box in at most 2 x 2 vectors of
+// tile_width x tile_height pixels: lane i is pixel (x0 + i % tile_width,
+// y0 + i / tile_width) of its tile. The lanes compute exactly what
 // the row loop computes for the same pixels; the few covered pixels are then
 // tested and written one by one (they are not contiguous in memory).
 inline constexpr int tile_width = 4;
@@ -303,21 +304,39 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
             row0[i] = std::int32_t(e[i](box.x0, box.y0) + e[i].bias);
         }
         if constexpr (tile_height >= 2) {
-            if (box.x1 - box.x0 <= tile_width && box.y1 - box.y0 <= tile_height) {
+            const int w = box.x1 - box.x0, h = box.y1 - box.y0;
+            if (w <= 2 * tile_width && h <= 2 * tile_height) {
+                // Up to 2 x 2 tiles: the covered ones are found first, then
+                // the planes set up (if any is) and the tiles shaded.
                 const I lx = I::ramp() & I::set1(tile_width - 1), ly = I::ramp().shr<2>();
                 static_assert(tile_width == 4);
                 const auto edge = [&](int i) {
                     return I::set1(row0[i]) + I::set1(step_x[i]) * lx + I::set1(step_y[i]) * ly;
                 };
-                const I e0 = edge(0), e1 = edge(1), e2 = edge(2), zero = I::set1(0);
-                const M cover = (e0 >= zero) & (e1 >= zero) & (e2 >= zero) &
-                                (I::set1(box.x1 - box.x0 - 1) >= lx) & (I::set1(box.y1 - box.y0 - 1) >= ly);
-                if (!cover.any()) return counts;
+                const I b0 = edge(0), b1 = edge(1), b2 = edge(2), zero = I::set1(0);
+                M covers[4];
+                I tile_e1[4], tile_e2[4];
+                PixelRect tiles[4];
+                int n = 0;
+                for (int ty = 0; ty < h; ty += tile_height)
+                    for (int tx = 0; tx < w; tx += tile_width) {
+                        const auto offset = [&](int i) { return I::set1(step_x[i] * tx + step_y[i] * ty); };
+                        const I e0 = b0 + offset(0), e1 = b1 + offset(1), e2 = b2 + offset(2);
+                        const M cover = (e0 >= zero) & (e1 >= zero) & (e2 >= zero) & (I::set1(w - 1 - tx) >= lx) &
+                                        (I::set1(h - 1 - ty) >= ly);
+                        if (!cover.any()) continue;
+                        covers[n] = cover, tile_e1[n] = e1, tile_e2[n] = e2;
+                        tiles[n] = {box.x0 + tx, box.y0 + ty, box.x0 + tx + tile_width, box.y0 + ty + tile_height};
+                        ++n;
+                    }
+                if (n == 0) return counts;
                 const LanePlanes planes(t, s, provoking, lit);
                 const F inv_area = F::set1(float(1.0 / double(area)));
-                const F l1 = simd::to_float(e1 - I::set1(std::int32_t(e[1].bias))) * inv_area;
-                const F l2 = simd::to_float(e2 - I::set1(std::int32_t(e[2].bias))) * inv_area;
-                shade_tile<Func>(bt, planes, s, box, cover, l1, l2, counts);
+                for (int k = 0; k < n; ++k) {
+                    const F l1 = simd::to_float(tile_e1[k] - I::set1(std::int32_t(e[1].bias))) * inv_area;
+                    const F l2 = simd::to_float(tile_e2[k] - I::set1(std::int32_t(e[2].bias))) * inv_area;
+                    shade_tile<Func>(bt, planes, s, tiles[k], covers[k], l1, l2, counts);
+                }
                 return counts;
             }
         }

@@ -109,6 +109,8 @@ struct I {
     void store(std::int32_t* p) const { _mm512_storeu_si512(p, v); }
     void store(std::uint32_t* p, M m) const { _mm512_mask_storeu_epi32(p, m.m, v); }
     static I ramp() { return {_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15)}; }
+    // Lanes base[index[i]].
+    static I gather(const std::int32_t* base, I index) { return {_mm512_i32gather_epi32(index.v, base, 4)}; }
     friend I operator*(I a, I b) { return {_mm512_mullo_epi32(a.v, b.v)}; }
     friend I operator+(I a, I b) { return {_mm512_add_epi32(a.v, b.v)}; }
     friend I operator-(I a, I b) { return {_mm512_sub_epi32(a.v, b.v)}; }
@@ -186,11 +188,15 @@ struct D {
     __m512d v;
     static D set1(double x) { return {_mm512_set1_pd(x)}; }
     static D load_float(const float* p) { return {_mm512_cvtps_pd(_mm256_loadu_ps(p))}; }
+    static D load_int(const std::int32_t* p) {
+        return {_mm512_cvtepi32_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)))};
+    }
     void store_float(float* p) const { _mm256_storeu_ps(p, _mm512_cvtpd_ps(v)); }
     void store_rounded(std::int32_t* p) const {
         _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), _mm512_cvtpd_epi32(v));
     }
     friend D operator+(D a, D b) { return {_mm512_add_pd(a.v, b.v)}; }
+    friend D operator-(D a, D b) { return {_mm512_sub_pd(a.v, b.v)}; }
     friend D operator*(D a, D b) { return {_mm512_mul_pd(a.v, b.v)}; }
     friend D operator-(D a) { return {_mm512_sub_pd(_mm512_setzero_pd(), a.v)}; }
     // Lane mask bits of a < b (NaN: false).
@@ -251,6 +257,7 @@ struct I {
     void store(std::int32_t* p) const { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v); }
     void store(std::uint32_t* p, M m) const { _mm256_maskstore_epi32(reinterpret_cast<int*>(p), m.as_int(), v); }
     static I ramp() { return {_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)}; }
+    static I gather(const std::int32_t* base, I index) { return {_mm256_i32gather_epi32(base, index.v, 4)}; }
     friend I operator*(I a, I b) { return {_mm256_mullo_epi32(a.v, b.v)}; }
     friend I operator+(I a, I b) { return {_mm256_add_epi32(a.v, b.v)}; }
     friend I operator-(I a, I b) { return {_mm256_sub_epi32(a.v, b.v)}; }
@@ -298,9 +305,13 @@ struct D {
     __m256d v;
     static D set1(double x) { return {_mm256_set1_pd(x)}; }
     static D load_float(const float* p) { return {_mm256_cvtps_pd(_mm_loadu_ps(p))}; }
+    static D load_int(const std::int32_t* p) {
+        return {_mm256_cvtepi32_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)))};
+    }
     void store_float(float* p) const { _mm_storeu_ps(p, _mm256_cvtpd_ps(v)); }
     void store_rounded(std::int32_t* p) const { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm256_cvtpd_epi32(v)); }
     friend D operator+(D a, D b) { return {_mm256_add_pd(a.v, b.v)}; }
+    friend D operator-(D a, D b) { return {_mm256_sub_pd(a.v, b.v)}; }
     friend D operator*(D a, D b) { return {_mm256_mul_pd(a.v, b.v)}; }
     friend D operator-(D a) { return {_mm256_sub_pd(_mm256_setzero_pd(), a.v)}; }
     friend std::uint32_t operator<(D a, D b) { return std::uint32_t(_mm256_movemask_pd(_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ))); }
@@ -374,6 +385,11 @@ struct I {
             if (m.bits() & (1u << i)) std::memcpy(p + i, t + i, 4);  // p may point into RGBA8 pixels
     }
     static I ramp() { return {_mm_setr_epi32(0, 1, 2, 3)}; }
+    static I gather(const std::int32_t* base, I index) {
+        alignas(16) std::int32_t k[4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(k), index.v);
+        return {_mm_setr_epi32(base[k[0]], base[k[1]], base[k[2]], base[k[3]])};
+    }
     // SSE2 has no 32-bit multiply: the low halves of two 32x32 products.
     friend I operator*(I a, I b) {
         const __m128i even = _mm_mul_epu32(a.v, b.v);
@@ -419,9 +435,13 @@ struct D {
     __m128d v;
     static D set1(double x) { return {_mm_set1_pd(x)}; }
     static D load_float(const float* p) { return {_mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))))}; }
+    static D load_int(const std::int32_t* p) {
+        return {_mm_cvtepi32_pd(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)))};
+    }
     void store_float(float* p) const { _mm_storel_epi64(reinterpret_cast<__m128i*>(p), _mm_castps_si128(_mm_cvtpd_ps(v))); }
     void store_rounded(std::int32_t* p) const { _mm_storel_epi64(reinterpret_cast<__m128i*>(p), _mm_cvtpd_epi32(v)); }
     friend D operator+(D a, D b) { return {_mm_add_pd(a.v, b.v)}; }
+    friend D operator-(D a, D b) { return {_mm_sub_pd(a.v, b.v)}; }
     friend D operator*(D a, D b) { return {_mm_mul_pd(a.v, b.v)}; }
     friend D operator-(D a) { return {_mm_sub_pd(_mm_setzero_pd(), a.v)}; }
     friend std::uint32_t operator<(D a, D b) { return std::uint32_t(_mm_movemask_pd(_mm_cmplt_pd(a.v, b.v))); }
@@ -480,6 +500,7 @@ struct I {
         if (m.m) std::memcpy(p, &v, 4);  // p may point into RGBA8 pixels
     }
     static I ramp() { return {0}; }
+    static I gather(const std::int32_t* base, I index) { return {base[index.v]}; }
     friend I operator*(I a, I b) { return {std::int32_t(std::uint32_t(a.v) * std::uint32_t(b.v))}; }
     // Wrapping, as the vector instructions do (the fast path never relies on it).
     friend I operator+(I a, I b) { return {std::int32_t(std::uint32_t(a.v) + std::uint32_t(b.v))}; }
@@ -519,11 +540,13 @@ struct D {
     double v;
     static D set1(double x) { return {x}; }
     static D load_float(const float* p) { return {double(*p)}; }
+    static D load_int(const std::int32_t* p) { return {double(*p)}; }
     void store_float(float* p) const { *p = float(v); }
     void store_rounded(std::int32_t* p) const {
         *p = (v >= -2147483648.0 && v < 2147483648.0) ? std::int32_t(std::nearbyint(v)) : INT32_MIN;
     }
     friend D operator+(D a, D b) { return {a.v + b.v}; }
+    friend D operator-(D a, D b) { return {a.v - b.v}; }
     friend D operator*(D a, D b) { return {a.v * b.v}; }
     friend D operator-(D a) { return {-a.v}; }
     friend std::uint32_t operator<(D a, D b) { return a.v < b.v ? 1u : 0u; }
@@ -542,6 +565,20 @@ inline void load_vec3(const float* p, F& x, F& y, F& z) {
     x = F::load(a[0]), y = F::load(a[1]), z = F::load(a[2]);
 }
 #endif
+
+// Lanes a, b, c of `width` consecutive records of three int32 (index triples).
+inline void load_int3(const std::int32_t* p, I& a, I& b, I& c) {
+#if SCANRAST_SIMD_WIDTH == 16
+    F x, y, z;
+    load_vec3(reinterpret_cast<const float*>(p), x, y, z);  // vector loads: any type may be read
+    a = as_int(x), b = as_int(y), c = as_int(z);
+#else
+    alignas(64) std::int32_t t[3][width];
+    for (int i = 0; i < width; ++i)
+        for (int k = 0; k < 3; ++k) t[k][i] = p[3 * i + k];
+    a = I::load(t[0]), b = I::load(t[1]), c = I::load(t[2]);
+#endif
+}
 
 inline F clamp01(F a) { return min(max(a, F::set1(0.0f)), F::set1(1.0f)); }
 
