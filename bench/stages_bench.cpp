@@ -37,6 +37,7 @@ void vertex_stage(benchmark::State& state) {
     u.model = model;
     u.material = p.material;
     u.lights = scanrast::eye_space_lights(p);
+    u.terms = scanrast::detail::light_terms(u.material, u.lights);
     scanrast::detail::VertexArrays out;
     out.resize(scanrast::detail::padded(mesh.positions.size()));
     for (auto _ : state) {

@@ -361,6 +361,7 @@ public:
         d.uniforms.material = p.material;
         d.uniforms.global_ambient = p.global_ambient;
         d.uniforms.lights = eye_space_lights(p);
+        d.uniforms.terms = detail::light_terms(d.uniforms.material, d.uniforms.lights);
         d.raster = p.options.raster_state();
         if (d.raster.shading == Shading::phong) d.raster.shading = Shading::gouraud;  // unlit: as draw() does
         d.cull = p.options.cull;

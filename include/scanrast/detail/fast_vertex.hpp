@@ -8,6 +8,7 @@
 // error of simd::pow.
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -56,6 +57,42 @@ inline std::size_t padded(std::size_t n) noexcept {
     return (n + std::size_t(simd::width) - 1) / std::size_t(simd::width) * std::size_t(simd::width);
 }
 
+// What the lighting equations need of one light, worked out once per draw
+// (not per batch of vertices or pixels): its vectors normalised, its cone's
+// cosine, the products of its intensities with the material's coefficients.
+struct LightTerms {
+    bool directional = false, spot = false;
+    glm::vec3 position{0.0f};   // eye space (point and spot lights)
+    glm::vec3 direction{0.0f};  // towards the light, unit or 0 (directional lights)
+    glm::vec3 axis{0.0f};       // the spot's direction, unit
+    float cos_cutoff = -1.0f, spot_exponent = 0.0f;
+    Attenuation attenuation;
+    glm::vec3 ka{0.0f}, kd{0.0f}, ks{0.0f};  // coefficient(material, light) of each term
+};
+
+inline std::vector<LightTerms> light_terms(const Material& m, const std::vector<Light>& lights) {
+    std::vector<LightTerms> out;
+    for (const Light& light : lights) {
+        LightTerms t;
+        t.directional = light.is_directional();
+        t.spot = !t.directional && light.is_spot();
+        t.position = glm::vec3(light.position);
+        if (t.directional)
+            t.direction = glm::length(t.position) > 0.0f ? glm::normalize(t.position) : glm::vec3(0.0f);
+        if (t.spot) {
+            t.axis = glm::normalize(light.spot_direction);
+            t.cos_cutoff = std::cos(glm::radians(light.spot_cutoff));
+            t.spot_exponent = light.spot_exponent;
+        }
+        t.attenuation = light.attenuation;
+        t.ka = coefficient(m.ambient, light.ambient);
+        t.kd = coefficient(m.diffuse, light.diffuse);
+        t.ks = coefficient(m.specular, light.specular);
+        out.push_back(t);
+    }
+    return out;
+}
+
 // Everything the vertex batches of one draw share.
 struct VertexUniforms {
     glm::mat4 mvp, model_view;
@@ -67,7 +104,8 @@ struct VertexUniforms {
     LightingModel model = LightingModel::opengl;
     Material material;
     glm::vec3 global_ambient{0.2f};
-    std::vector<Light> lights;  // eye space
+    std::vector<Light> lights;       // eye space
+    std::vector<LightTerms> terms;   // light_terms(material, lights): what illuminate reads
 };
 
 namespace lanes {
@@ -116,24 +154,30 @@ inline V3 illuminate(const VertexUniforms& u, const V3& p, const V3& n) {
     const M v_zero = dot(v, v) == F::set1(0.0f);
     const V3 view{v.x, v.y, simd::select(v_zero, F::set1(1.0f), v.z)};  // the eye itself: look along +z
     const F shininess = F::set1(m.shininess), zero = F::set1(0.0f);
-    for (const Light& light : u.lights) {
+    for (const LightTerms& light : u.terms) {
         V3 l;
         F k = F::set1(1.0f);  // attenuation x spot
-        if (light.is_directional()) {
-            l = splat(glm::length(glm::vec3(light.position)) > 0.0f ? glm::normalize(glm::vec3(light.position))
-                                                                       : glm::vec3(0.0f));
+        if (light.directional) {
+            l = splat(light.direction);
         } else {
-            const V3 towards = splat(glm::vec3(light.position)) - p;
+            const V3 towards = splat(light.position) - p;
             const F d2 = dot(towards, towards);
-            const M ok = d2 > zero;
-            const F d = simd::sqrt(d2);
-            l = towards * simd::select(ok, simd::rcp(simd::select(ok, d, F::set1(1.0f))), zero);
+            F d;
+            if (((d2 > F::set1(1e-30f)) & (d2 < F::set1(1e30f))).all()) {
+                // The common case: 1 / d from one rsqrt, and d = d^2 / d.
+                const F inv_d = simd::rsqrt(d2);
+                d = d2 * inv_d;
+                l = towards * inv_d;
+            } else {
+                const M ok = d2 > zero;
+                d = simd::sqrt(d2);
+                l = towards * simd::select(ok, simd::rcp(simd::select(ok, d, F::set1(1.0f))), zero);
+            }
             const Attenuation& a = light.attenuation;
             k = simd::rcp(simd::fmadd(simd::fmadd(F::set1(a.quadratic), d, F::set1(a.linear)), d, F::set1(a.constant)));
-            if (light.is_spot()) {
-                const glm::vec3 axis = glm::normalize(light.spot_direction);
-                const F cos_angle = zero - dot(l, splat(axis));
-                const M inside = cos_angle >= F::set1(std::cos(glm::radians(light.spot_cutoff)));
+            if (light.spot) {
+                const F cos_angle = zero - dot(l, splat(light.axis));
+                const M inside = cos_angle >= F::set1(light.cos_cutoff);
                 k = k * simd::select(inside, simd::pow(simd::max(cos_angle, zero), F::set1(light.spot_exponent)), zero);
             }
         }
@@ -149,8 +193,7 @@ inline V3 illuminate(const VertexUniforms& u, const V3& p, const V3& n) {
         }
         const F spec = simd::select(lit, simd::pow(spec_base, shininess), zero);
         const F diff = simd::select(lit, n_dot_l, zero);
-        const glm::vec3 ka = coefficient(m.ambient, light.ambient), kd = coefficient(m.diffuse, light.diffuse),
-                        ks = coefficient(m.specular, light.specular);
+        const glm::vec3 &ka = light.ka, &kd = light.kd, &ks = light.ks;
         const F ambient_k = u.model == LightingModel::phong ? F::set1(1.0f) : k;
         const F dk = diff * k, sk = spec * k;
         c.x = c.x + simd::fmadd(F::set1(ka.x), ambient_k, simd::fmadd(F::set1(kd.x), dk, F::set1(ks.x) * sk));
