@@ -72,7 +72,7 @@ struct M {
     std::uint32_t bits() const { return m; }
     bool any() const { return m != 0; }
     bool all() const { return m == 0xffff; }
-    static M first(int n) { return {__mmask16(n >= 16 ? 0xffff : (1u << n) - 1u)}; }
+    static M first(int n) { return {__mmask16(n >= 16 ? 0xffff : n <= 0 ? 0 : (1u << n) - 1u)}; }  // lanes [0, n)
 };
 struct I;
 struct F {
