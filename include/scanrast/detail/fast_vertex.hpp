@@ -146,61 +146,105 @@ inline V3 transform(const glm::mat3& m, const V3& n) {
             simd::fmadd(F::set1(m[0][2]), n.x, simd::fmadd(F::set1(m[1][2]), n.y, F::set1(m[2][2]) * n.z))};
 }
 
-// The lighting equations of lighting.hpp over lanes (see there for each term).
-inline V3 illuminate(const VertexUniforms& u, const V3& p, const V3& n) {
+// unit_or_zero of K vectors; where all are ordinary, K rsqrts side by side.
+template <int K>
+inline void unit_or_zero(V3 (&v)[K]) {
+    F len2[K];
+    bool ordinary = true;
+    for (int j = 0; j < K; ++j) {
+        len2[j] = dot(v[j], v[j]);
+        ordinary = ordinary && ((len2[j] > F::set1(1e-30f)) & (len2[j] < F::set1(1e30f))).all();
+    }
+    for (int j = 0; j < K; ++j) v[j] = ordinary ? v[j] * simd::rsqrt(len2[j]) : unit_or_zero(v[j]);
+}
+
+// The lighting equations of lighting.hpp over lanes (see there for each
+// term), for K batches at once: each step is done for every batch before
+// the next, so that K independent dependency chains (a light's is a few
+// hundred cycles deep: square roots, reciprocals, pow) run side by side.
+template <int K>
+inline void illuminate(const VertexUniforms& u, const V3 (&p)[K], const V3 (&n)[K], V3 (&out)[K]) {
     const Material& m = u.material;
-    V3 c = splat(emission_and_global_ambient(m, u.global_ambient));
-    const V3 v = unit_or_zero(V3{F::set1(0.0f) - p.x, F::set1(0.0f) - p.y, F::set1(0.0f) - p.z});
-    const M v_zero = dot(v, v) == F::set1(0.0f);
-    const V3 view{v.x, v.y, simd::select(v_zero, F::set1(1.0f), v.z)};  // the eye itself: look along +z
-    const F shininess = F::set1(m.shininess), zero = F::set1(0.0f);
+    const F zero = F::set1(0.0f), one = F::set1(1.0f), shininess = F::set1(m.shininess);
+    V3 c[K], view[K];
+    for (int j = 0; j < K; ++j) {
+        c[j] = splat(emission_and_global_ambient(m, u.global_ambient));
+        view[j] = {zero - p[j].x, zero - p[j].y, zero - p[j].z};
+    }
+    unit_or_zero(view);
+    for (int j = 0; j < K; ++j)  // the eye itself: look along +z
+        view[j].z = simd::select(dot(view[j], view[j]) == zero, one, view[j].z);
     for (const LightTerms& light : u.terms) {
-        V3 l;
-        F k = F::set1(1.0f);  // attenuation x spot
+        V3 l[K];
+        F k[K];  // attenuation x spot
         if (light.directional) {
-            l = splat(light.direction);
+            for (int j = 0; j < K; ++j) l[j] = splat(light.direction), k[j] = one;
         } else {
-            const V3 towards = splat(light.position) - p;
-            const F d2 = dot(towards, towards);
-            F d;
-            if (((d2 > F::set1(1e-30f)) & (d2 < F::set1(1e30f))).all()) {
-                // The common case: 1 / d from one rsqrt, and d = d^2 / d.
-                const F inv_d = simd::rsqrt(d2);
-                d = d2 * inv_d;
-                l = towards * inv_d;
-            } else {
-                const M ok = d2 > zero;
-                d = simd::sqrt(d2);
-                l = towards * simd::select(ok, simd::rcp(simd::select(ok, d, F::set1(1.0f))), zero);
+            V3 towards[K];
+            F d2[K], d[K];
+            bool ordinary = true;
+            for (int j = 0; j < K; ++j) {
+                towards[j] = splat(light.position) - p[j];
+                d2[j] = dot(towards[j], towards[j]);
+                ordinary = ordinary && ((d2[j] > F::set1(1e-30f)) & (d2[j] < F::set1(1e30f))).all();
+            }
+            for (int j = 0; j < K; ++j) {
+                if (ordinary) {  // the common case: 1 / d from one rsqrt, and d = d^2 / d
+                    const F inv_d = simd::rsqrt(d2[j]);
+                    d[j] = d2[j] * inv_d;
+                    l[j] = towards[j] * inv_d;
+                } else {
+                    const M ok = d2[j] > zero;
+                    d[j] = simd::sqrt(d2[j]);
+                    l[j] = towards[j] * simd::select(ok, simd::rcp(simd::select(ok, d[j], one)), zero);
+                }
             }
             const Attenuation& a = light.attenuation;
-            k = simd::rcp(simd::fmadd(simd::fmadd(F::set1(a.quadratic), d, F::set1(a.linear)), d, F::set1(a.constant)));
+            for (int j = 0; j < K; ++j)
+                k[j] = simd::rcp(
+                    simd::fmadd(simd::fmadd(F::set1(a.quadratic), d[j], F::set1(a.linear)), d[j], F::set1(a.constant)));
             if (light.spot) {
-                const F cos_angle = zero - dot(l, splat(light.axis));
-                const M inside = cos_angle >= F::set1(light.cos_cutoff);
-                k = k * simd::select(inside, simd::pow(simd::max(cos_angle, zero), F::set1(light.spot_exponent)), zero);
+                for (int j = 0; j < K; ++j) {
+                    const F cos_angle = zero - dot(l[j], splat(light.axis));
+                    const M inside = cos_angle >= F::set1(light.cos_cutoff);
+                    k[j] = k[j] * simd::select(inside, simd::pow(simd::max(cos_angle, zero), F::set1(light.spot_exponent)),
+                                               zero);
+                }
             }
         }
-        const F n_dot_l = dot(n, l);
-        const M lit = n_dot_l > zero;
-        F spec_base;
+        F n_dot_l[K], spec_base[K];
+        for (int j = 0; j < K; ++j) n_dot_l[j] = dot(n[j], l[j]);
         if (u.model == LightingModel::phong) {
-            const V3 r = n * (F::set1(2.0f) * n_dot_l) - l;  // mirror direction
-            spec_base = simd::max(dot(view, r), zero);
+            for (int j = 0; j < K; ++j) {
+                const V3 r = n[j] * (F::set1(2.0f) * n_dot_l[j]) - l[j];  // mirror direction
+                spec_base[j] = simd::max(dot(view[j], r), zero);
+            }
         } else {
-            const V3 h = unit_or_zero(l + view);  // Blinn's half vector
-            spec_base = simd::max(dot(n, h), zero);
+            V3 h[K];  // Blinn's half vector
+            for (int j = 0; j < K; ++j) h[j] = l[j] + view[j];
+            unit_or_zero(h);
+            for (int j = 0; j < K; ++j) spec_base[j] = simd::max(dot(n[j], h[j]), zero);
         }
-        const F spec = simd::select(lit, simd::pow(spec_base, shininess), zero);
-        const F diff = simd::select(lit, n_dot_l, zero);
         const glm::vec3 &ka = light.ka, &kd = light.kd, &ks = light.ks;
-        const F ambient_k = u.model == LightingModel::phong ? F::set1(1.0f) : k;
-        const F dk = diff * k, sk = spec * k;
-        c.x = c.x + simd::fmadd(F::set1(ka.x), ambient_k, simd::fmadd(F::set1(kd.x), dk, F::set1(ks.x) * sk));
-        c.y = c.y + simd::fmadd(F::set1(ka.y), ambient_k, simd::fmadd(F::set1(kd.y), dk, F::set1(ks.y) * sk));
-        c.z = c.z + simd::fmadd(F::set1(ka.z), ambient_k, simd::fmadd(F::set1(kd.z), dk, F::set1(ks.z) * sk));
+        for (int j = 0; j < K; ++j) {
+            const M lit = n_dot_l[j] > zero;
+            const F spec = simd::select(lit, simd::pow(spec_base[j], shininess), zero);
+            const F diff = simd::select(lit, n_dot_l[j], zero);
+            const F ambient_k = u.model == LightingModel::phong ? one : k[j];
+            const F dk = diff * k[j], sk = spec * k[j];
+            c[j].x = c[j].x + simd::fmadd(F::set1(ka.x), ambient_k, simd::fmadd(F::set1(kd.x), dk, F::set1(ks.x) * sk));
+            c[j].y = c[j].y + simd::fmadd(F::set1(ka.y), ambient_k, simd::fmadd(F::set1(kd.y), dk, F::set1(ks.y) * sk));
+            c[j].z = c[j].z + simd::fmadd(F::set1(ka.z), ambient_k, simd::fmadd(F::set1(kd.z), dk, F::set1(ks.z) * sk));
+        }
     }
-    return {simd::clamp01(c.x), simd::clamp01(c.y), simd::clamp01(c.z)};
+    for (int j = 0; j < K; ++j) out[j] = {simd::clamp01(c[j].x), simd::clamp01(c[j].y), simd::clamp01(c[j].z)};
+}
+
+inline V3 illuminate(const VertexUniforms& u, const V3& p, const V3& n) {
+    const V3 ps[1] = {p}, ns[1] = {n};
+    V3 out[1];
+    illuminate<1>(u, ps, ns, out);
+    return out[0];
 }
 }  // namespace lanes
 
@@ -227,8 +271,46 @@ inline void fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u, std::si
     const double sx = double(vp.width) * double(subpixel_one / 2), sy = double(vp.height) * double(subpixel_one / 2);
     const double ox = sx + double(vp.x) * double(subpixel_one) - double(subpixel_one / 2);
     const double oy = sy + double(vp.y) * double(subpixel_one) - double(subpixel_one / 2);
+    // A batch waiting for its colour: lit batches are lit two at a time
+    // (illuminate<2>), their records stored after.
+    struct Batch {
+        lanes::V3 p, n;
+        std::size_t base = 0;
+        alignas(64) float zs[N], iws[N], rs[N], gs[N], bs[N];
+        alignas(64) std::int32_t xs[N], ys[N];
+        alignas(64) std::uint32_t code[N];
+    };
+    Batch batches[2];
+    int waiting = 0;
+    // Structure of arrays back to PackedVertex records (fields in this order), N at once.
+    static_assert(offsetof(PackedVertex, y) == 4 && offsetof(PackedVertex, code) == 28);
+    const auto store = [&](const Batch& b) {
+        const F rows[8] = {simd::as_float(simd::I::load(b.xs)), simd::as_float(simd::I::load(b.ys)), F::load(b.zs),
+                           F::load(b.iws), F::load(b.rs), F::load(b.gs), F::load(b.bs),
+                           simd::as_float(simd::I::load(reinterpret_cast<const std::int32_t*>(b.code)))};
+        simd::store_records8(rows, out.v.data() + b.base);
+    };
+    const auto light_waiting = [&] {
+        lanes::V3 c[2];
+        if (waiting == 2) {
+            const lanes::V3 ps[2] = {batches[0].p, batches[1].p}, ns[2] = {batches[0].n, batches[1].n};
+            lanes::illuminate<2>(u, ps, ns, c);
+        } else if (waiting == 1) {
+            c[0] = lanes::illuminate(u, batches[0].p, batches[0].n);
+        }
+        for (int j = 0; j < waiting; ++j) {
+            c[j].x.store(batches[j].rs), c[j].y.store(batches[j].gs), c[j].z.store(batches[j].bs);
+            store(batches[j]);
+        }
+        waiting = 0;
+    };
     for (std::size_t base = begin; base < end; base += N) {
         const std::size_t n = std::min<std::size_t>(N, end - base);
+        Batch& b = batches[waiting];
+        b.base = base;
+        float *zs = b.zs, *iws = b.iws, *rs = b.rs, *gs = b.gs, *bs = b.bs;
+        std::int32_t *xs = b.xs, *ys = b.ys;
+        std::uint32_t* code = b.code;
         // Structure of arrays from the mesh's arrays of structures; the last
         // vertex pads a short batch.
         const auto load = [&](const std::vector<glm::vec3>& a, float* x, float* y, float* z) {
@@ -268,12 +350,9 @@ inline void fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u, std::si
         const F w = F::load(cw), inv_w = F::set1(1.0f) / w;
         (F::load(cx) / w).store(ndcx);
         (F::load(cy) / w).store(ndcy);
-        alignas(64) float zs[N], iws[N], rs[N], gs[N], bs[N];
-        alignas(64) std::int32_t xs[N], ys[N];
         inv_w.store(iws);
         simd::clamp01(simd::fmadd(F::load(cz) / w, F::set1(0.5f), F::set1(0.5f))).store(zs);
         // Snap (as snap_to_fixed) and outcode (as outcode), in double lanes.
-        alignas(64) std::uint32_t code[N];
         for (int h = 0; h < N; h += DW) {
             (D::load_float(ndcx + h) * D::set1(sx) + D::set1(ox)).store_rounded(xs + h);
             (D::load_float(ndcy + h) * D::set1(sy) + D::set1(oy)).store_rounded(ys + h);
@@ -315,23 +394,18 @@ inline void fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u, std::si
                 for (int i = 0; i < N; ++i) dst[i] = {e[0][i], e[1][i], e[2][i], e[3][i], e[4][i], e[5][i]};
                 for (int i = 0; i < N; ++i) rs[i] = gs[i] = bs[i] = 0.0f;  // lit per fragment
             } else {
-                const lanes::V3 c = lanes::illuminate(u, p, nrm);
-                c.x.store(rs);
-                c.y.store(gs);
-                c.z.store(bs);
+                b.p = p, b.n = nrm;
+                if (++waiting == 2) light_waiting();
+                continue;  // stored once lit
             }
         } else {
             simd::clamp01(F::load(ur)).store(rs);
             simd::clamp01(F::load(ug)).store(gs);
             simd::clamp01(F::load(ub)).store(bs);
         }
-        // Structure of arrays back to PackedVertex records (fields in this order), N at once.
-        static_assert(offsetof(PackedVertex, y) == 4 && offsetof(PackedVertex, code) == 28);
-        const F rows[8] = {simd::as_float(simd::I::load(xs)), simd::as_float(simd::I::load(ys)), F::load(zs),
-                           F::load(iws), F::load(rs), F::load(gs), F::load(bs),
-                           simd::as_float(simd::I::load(reinterpret_cast<const std::int32_t*>(code)))};
-        simd::store_records8(rows, out.v.data() + base);
+        store(b);
     }
+    light_waiting();
 }
 
 }  // namespace scanrast::detail
