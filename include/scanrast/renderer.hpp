@@ -94,19 +94,27 @@ inline void add_record(TriChunk& c, const TriRecord& rec, const PixelRect& box, 
 
 // Binning of a visible triangle (its facing settled, ccw its winding) into
 // the bands its bounding box meets.
+// `pixels`: the pixel centres within [min, max] of the snapped vertices,
+// (min + 255) >> 8 to (max >> 8) + 1 (x >> 8 is floor(x / 256)).
+inline void bin_box(TriChunk& c, const PixelRect& scissor, const VertexArrays& src, const PixelRect& pixels,
+                    std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, bool ccw, std::uint32_t provoking,
+                    int bands) {
+    const PixelRect box = intersect(pixels, scissor);
+    if (box.empty()) return;
+    const std::uint32_t v[3] = {i0, ccw ? i1 : i2, ccw ? i2 : i1};
+    const std::uint32_t slot = provoking == v[0] ? 0u : provoking == v[1] ? 1u : 2u;
+    add_record(c, {{v[0], v[1], v[2]}, (&src == &c.pool ? record_pool : record_mesh) | slot << 2}, box, bands);
+}
+
 inline void bin_visible(TriChunk& c, const PixelRect& scissor, const VertexArrays& src, std::uint32_t i0,
                         std::uint32_t i1, std::uint32_t i2, bool ccw, std::uint32_t provoking, int bands) {
     const PackedVertex &v0 = src.v[i0], &v1 = src.v[i1], &v2 = src.v[i2];
     const auto [xmin, xmax] = std::minmax({v0.x, v1.x, v2.x});
     const auto [ymin, ymax] = std::minmax({v0.y, v1.y, v2.y});
-    // Pixel centres within [min, max] of the snapped vertices (x >> 8 is floor(x / 256)).
-    const PixelRect box = intersect({(xmin + 255) >> subpixel_bits, (ymin + 255) >> subpixel_bits,
-                                     (xmax >> subpixel_bits) + 1, (ymax >> subpixel_bits) + 1},
-                                    scissor);
-    if (box.empty()) return;
-    const std::uint32_t v[3] = {i0, ccw ? i1 : i2, ccw ? i2 : i1};
-    const std::uint32_t slot = provoking == v[0] ? 0u : provoking == v[1] ? 1u : 2u;
-    add_record(c, {{v[0], v[1], v[2]}, (&src == &c.pool ? record_pool : record_mesh) | slot << 2}, box, bands);
+    bin_box(c, scissor, src,
+            {(xmin + 255) >> subpixel_bits, (ymin + 255) >> subpixel_bits, (xmax >> subpixel_bits) + 1,
+             (ymax >> subpixel_bits) + 1},
+            i0, i1, i2, ccw, provoking, bands);
 }
 
 // Facing, zero area and binning of one triangle, as setup_triangle decides them.
@@ -268,11 +276,12 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
                                      ~(ic >= count);
             if (!in_range.all()) break;  // the rest one by one, which finds the index and stops
             const I ka = ia.shl<3>(), kb = ib.shl<3>(), kc = ic.shl<3>();
-            alignas(64) std::int32_t x[3][N], y[3][N], vi[3][N];
+            alignas(64) std::int32_t x[3][N], y[3][N], vi[3][N], box[4][N];
             ia.store(vi[0]), ib.store(vi[1]), ic.store(vi[2]);
-            I::gather(words, ka).store(x[0]), I::gather(words, kb).store(x[1]), I::gather(words, kc).store(x[2]);
-            I::gather(words + 1, ka).store(y[0]), I::gather(words + 1, kb).store(y[1]),
-                I::gather(words + 1, kc).store(y[2]);
+            const I xa = I::gather(words, ka), xb = I::gather(words, kb), xc = I::gather(words, kc);
+            const I ya = I::gather(words + 1, ka), yb = I::gather(words + 1, kb), yc = I::gather(words + 1, kc);
+            xa.store(x[0]), xb.store(x[1]), xc.store(x[2]);
+            ya.store(y[0]), yb.store(y[1]), yc.store(y[2]);
             const I code = I::gather(words + 7, ka) | I::gather(words + 7, kb) | I::gather(words + 7, kc);
             const std::uint32_t special = (code >= I::set1(1)).bits();
             std::uint32_t pos = 0, neg = 0;
@@ -290,13 +299,21 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
             degenerate += unsigned(std::popcount(plain & ~nonzero));
             culled += unsigned(std::popcount(nonzero & ~visible));
             rasterized += unsigned(std::popcount(visible));
+            if (visible != 0) {  // the pixel box of each (as bin_visible)
+                const I round_up = I::set1(std::int32_t(subpixel_one - 1)), one_px = I::set1(1);
+                (simd::min(xa, simd::min(xb, xc)) + round_up).shr<subpixel_bits>().store(box[0]);
+                (simd::min(ya, simd::min(yb, yc)) + round_up).shr<subpixel_bits>().store(box[1]);
+                (simd::max(xa, simd::max(xb, xc)).shr<subpixel_bits>() + one_px).store(box[2]);
+                (simd::max(ya, simd::max(yb, yc)).shr<subpixel_bits>() + one_px).store(box[3]);
+            }
             for (std::uint32_t b = visible | special; b != 0; b &= b - 1) {
                 const int k = std::countr_zero(b);
                 if (special >> k & 1u)
                     one(t + std::size_t(k));  // its indices are in range
                 else
-                    bin_visible(c, scissor, va, std::uint32_t(vi[0][k]), std::uint32_t(vi[1][k]), std::uint32_t(vi[2][k]),
-                                (pos >> k & 1u) != 0, std::uint32_t(vi[2][k]), bands);
+                    bin_box(c, scissor, va, {box[0][k], box[1][k], box[2][k], box[3][k]}, std::uint32_t(vi[0][k]),
+                            std::uint32_t(vi[1][k]), std::uint32_t(vi[2][k]), (pos >> k & 1u) != 0,
+                            std::uint32_t(vi[2][k]), bands);
             }
         }
     }

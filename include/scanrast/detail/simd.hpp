@@ -121,6 +121,8 @@ struct I {
     template <int S> I shr() const { return {_mm512_srai_epi32(v, S)}; }
 };
 inline I round_to_int(F a) { return {_mm512_cvtps_epi32(a.v)}; }  // round half to even (default MXCSR)
+inline I min(I a, I b) { return {_mm512_min_epi32(a.v, b.v)}; }
+inline I max(I a, I b) { return {_mm512_max_epi32(a.v, b.v)}; }
 inline I truncate_to_int(F a) { return {_mm512_cvttps_epi32(a.v)}; }
 inline F to_float(I a) { return {_mm512_cvtepi32_ps(a.v)}; }
 inline I as_int(F a) { return {_mm512_castps_si512(a.v)}; }
@@ -270,6 +272,8 @@ struct I {
     template <int S> I shr() const { return {_mm256_srai_epi32(v, S)}; }
 };
 inline I round_to_int(F a) { return {_mm256_cvtps_epi32(a.v)}; }
+inline I min(I a, I b) { return {_mm256_min_epi32(a.v, b.v)}; }
+inline I max(I a, I b) { return {_mm256_max_epi32(a.v, b.v)}; }
 inline I truncate_to_int(F a) { return {_mm256_cvttps_epi32(a.v)}; }
 inline F to_float(I a) { return {_mm256_cvtepi32_ps(a.v)}; }
 inline I as_int(F a) { return {_mm256_castps_si256(a.v)}; }
@@ -408,6 +412,15 @@ struct I {
     template <int S> I shr() const { return {_mm_srai_epi32(v, S)}; }
 };
 inline I round_to_int(F a) { return {_mm_cvtps_epi32(a.v)}; }
+// SSE2 has no 32-bit min and max: compare and blend.
+inline I min(I a, I b) {
+    const __m128i gt = _mm_cmpgt_epi32(a.v, b.v);
+    return {_mm_or_si128(_mm_and_si128(gt, b.v), _mm_andnot_si128(gt, a.v))};
+}
+inline I max(I a, I b) {
+    const __m128i gt = _mm_cmpgt_epi32(a.v, b.v);
+    return {_mm_or_si128(_mm_and_si128(gt, a.v), _mm_andnot_si128(gt, b.v))};
+}
 inline I truncate_to_int(F a) { return {_mm_cvttps_epi32(a.v)}; }
 inline F to_float(I a) { return {_mm_cvtepi32_ps(a.v)}; }
 inline I pack_rgba8(I r, I g, I b) {
@@ -517,6 +530,8 @@ inline std::int32_t scalar_to_int(float x, bool round) {
     return std::int32_t(round ? std::nearbyint(x) : x);
 }
 inline I round_to_int(F a) { return {scalar_to_int(a.v, true)}; }
+inline I min(I a, I b) { return {b.v < a.v ? b.v : a.v}; }
+inline I max(I a, I b) { return {b.v > a.v ? b.v : a.v}; }
 inline I truncate_to_int(F a) { return {scalar_to_int(a.v, false)}; }
 inline F to_float(I a) { return {float(a.v)}; }
 inline I as_int(F a) {
