@@ -109,8 +109,8 @@ inline void bin_box(TriChunk& c, const PixelRect& scissor, const VertexArrays& s
 inline void bin_visible(TriChunk& c, const PixelRect& scissor, const VertexArrays& src, std::uint32_t i0,
                         std::uint32_t i1, std::uint32_t i2, bool ccw, std::uint32_t provoking, int bands) {
     const PackedVertex &v0 = src.v[i0], &v1 = src.v[i1], &v2 = src.v[i2];
-    const auto [xmin, xmax] = std::minmax({v0.x, v1.x, v2.x});
-    const auto [ymin, ymax] = std::minmax({v0.y, v1.y, v2.y});
+    const std::int32_t xmin = std::min(v0.x, std::min(v1.x, v2.x)), xmax = std::max(v0.x, std::max(v1.x, v2.x));
+    const std::int32_t ymin = std::min(v0.y, std::min(v1.y, v2.y)), ymax = std::max(v0.y, std::max(v1.y, v2.y));
     bin_box(c, scissor, src,
             {(xmin + 255) >> subpixel_bits, (ymin + 255) >> subpixel_bits, (xmax >> subpixel_bits) + 1,
              (ymax >> subpixel_bits) + 1},

@@ -18,11 +18,14 @@
 #include "simd.hpp"
 
 // The per-pixel helpers of the span loops must be inlined into them: a call
-// passes the lanes through memory.
+// passes the lanes through memory (and GCC's choice depends on the size of
+// the translation unit: the command-line tool called them, the tests not).
 #if defined(__GNUC__)
 #define SCANRAST_LANE_INLINE [[gnu::always_inline]] inline
+#define SCANRAST_LAMBDA_INLINE __attribute__((always_inline))
 #else
 #define SCANRAST_LANE_INLINE inline
+#define SCANRAST_LAMBDA_INLINE
 #endif
 
 namespace scanrast::detail {
@@ -288,8 +291,9 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
         e[i] = edge_function(t.x[a], t.y[a], t.x[b], t.y[b]);
     }
     const std::int64_t area = e[0](0, 0) + e[1](0, 0) + e[2](0, 0);
-    const auto [xmin, xmax] = std::minmax({t.x[0], t.x[1], t.x[2]});
-    const auto [ymin, ymax] = std::minmax({t.y[0], t.y[1], t.y[2]});
+    // Not std::minmax of a list: in a large translation unit GCC calls it out of line.
+    const std::int64_t xmin = std::min(t.x[0], std::min(t.x[1], t.x[2])), xmax = std::max(t.x[0], std::max(t.x[1], t.x[2]));
+    const std::int64_t ymin = std::min(t.y[0], std::min(t.y[1], t.y[2])), ymax = std::max(t.y[0], std::max(t.y[1], t.y[2]));
     const PixelRect box = intersect({int(ceil_div(xmin, subpixel_one)), int(ceil_div(ymin, subpixel_one)),
                                      int(floor_div(xmax, subpixel_one)) + 1, int(floor_div(ymax, subpixel_one)) + 1},
                                     bt.clip);
@@ -346,7 +350,7 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
         I e1, e2;
         M cover;
         // Advances (x, py) to the next vector of the box that covers a pixel.
-        const auto next = [&] {
+        const auto next = [&]() SCANRAST_LAMBDA_INLINE {
             for (;;) {
                 x += N;
                 if (x >= box.x1) {
