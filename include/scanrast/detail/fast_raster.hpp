@@ -209,6 +209,14 @@ inline void shade_tile(const BandTarget& bt, const LanePlanes& p, const RasterSt
     }
 }
 
+// The edges and box of a large triangle as for_each_span takes them.
+inline TriangleSetup span_setup(const EdgeFunction (&e)[3], const PixelRect& box) noexcept {
+    TriangleSetup ts;
+    ts.bounds = box;
+    for (int i = 0; i < 3; ++i) ts.edges[std::size_t(i)] = e[i];
+    return ts;
+}
+
 // The span loop of a large triangle (not lit per pixel): each row's exact
 // span (row_span), its attributes from the barycentrics at its first pixel
 // (in double) plus a step per pixel, lanes aligned in memory (the first
@@ -237,12 +245,8 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
                                          simd::round_to_int(F::set1(provoking[1] * 255.0f)),
                                          simd::round_to_int(F::set1(provoking[2] * 255.0f)));
     const F lanes = F::set1(float(N));
-    TriangleSetup ts;
-    ts.bounds = box;
-    for (int i = 0; i < 3; ++i) ts.edges[std::size_t(i)] = e[i];
-    Span span;
-    for (int py = box.y0; py < box.y1; ++py) {
-        if (!row_span(ts, py, span)) continue;
+    for_each_span(span_setup(e, box), [&](const Span& span) {
+        const int py = span.y;
         const double l1 = double(e[1](span.x0, py)) * inv_area, l2 = double(e[2](span.x0, py)) * inv_area;
         F at[5];
         for (int a = 0; a < 5; ++a) at[a] = F::set1(float(v[a][0] + l1 * (v[a][1] - v[a][0]) + l2 * (v[a][2] - v[a][0])));
@@ -274,7 +278,7 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
             }
             rgba.store(colour + x, pass);
         }
-    }
+    });
 }
 
 template <DepthFunc Func>
@@ -387,12 +391,8 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
     const LanePlanes p(t, s, provoking, lit);
     const double inv_area = 1.0 / double(area);
     const F step1 = F::set1(float(double(e[1].a) * inv_area)), step2 = F::set1(float(double(e[2].a) * inv_area));
-    TriangleSetup ts;
-    ts.bounds = box;
-    for (int i = 0; i < 3; ++i) ts.edges[std::size_t(i)] = e[i];
-    Span span;
-    for (int py = box.y0; py < box.y1; ++py) {
-        if (!row_span(ts, py, span)) continue;
+    for_each_span(span_setup(e, box), [&](const Span& span) {
+        const int py = span.y;
         const int row = bt.height - 1 - py;
         const F l1_0 = F::set1(float(double(e[1](span.x0, py)) * inv_area));
         const F l2_0 = F::set1(float(double(e[2](span.x0, py)) * inv_area));
@@ -401,7 +401,7 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
             const M cover = M::first(span.x1 - x);
             shade_lanes<Func>(bt, p, s, x, row, cover, simd::fmadd(k, step1, l1_0), simd::fmadd(k, step2, l2_0), counts);
         }
-    }
+    });
     return counts;
 }
 
