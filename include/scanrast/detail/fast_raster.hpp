@@ -10,6 +10,7 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 
 #include "../framebuffer.hpp"
 #include "../raster.hpp"
@@ -22,10 +23,8 @@
 // the translation unit: the command-line tool called them, the tests not).
 #if defined(__GNUC__)
 #define SCANRAST_LANE_INLINE [[gnu::always_inline]] inline
-#define SCANRAST_LAMBDA_INLINE __attribute__((always_inline))
 #else
 #define SCANRAST_LANE_INLINE inline
-#define SCANRAST_LAMBDA_INLINE
 #endif
 
 namespace scanrast::detail {
@@ -156,57 +155,32 @@ SCANRAST_LANE_INLINE void shade_lanes(const BandTarget& bt, const LanePlanes& p,
     colour_lanes(p, l1, l2).store(bt.colour + at, pass);
 }
 
-// The depth test of one pixel, as depth_pass does it in lanes.
-template <DepthFunc Func>
-inline bool depth_pass_one(float incoming, float stored) {
-    if constexpr (Func == DepthFunc::less) return incoming < stored;
-    else if constexpr (Func == DepthFunc::lequal) return incoming <= stored;
-    else if constexpr (Func == DepthFunc::equal) return incoming == stored;
-    else if constexpr (Func == DepthFunc::greater) return incoming > stored;
-    else if constexpr (Func == DepthFunc::gequal) return incoming >= stored;
-    else if constexpr (Func == DepthFunc::notequal) return !(incoming == stored);
-    else if constexpr (Func == DepthFunc::never) return false;
-    else return true;
-}
-
 // A tiny triangle's bounding box in at most 2 x 2 vectors of
 // tile_width x tile_height pixels: lane i is pixel (x0 + i % tile_width,
-// y0 + i / tile_width) of its tile. The lanes compute exactly what
-// the row loop computes for the same pixels; the few covered pixels are then
-// tested and written one by one (they are not contiguous in memory).
+// y0 + i / tile_width) of its tile, so each row of a tile is tile_width
+// pixels side by side in memory (moved by load_rows and store_rows). The
+// lanes compute exactly what the row loop computes for the same pixels.
 inline constexpr int tile_width = 4;
 inline constexpr int tile_height = simd::width / tile_width;  // 4 with AVX-512, 2 with AVX2
 
 template <DepthFunc Func>
-inline void shade_tile(const BandTarget& bt, const LanePlanes& p, const RasterState& s, const PixelRect& box,
-                       simd::M cover, simd::F l1, simd::F l2, ShadeCounts& counts) {
-    constexpr int N = simd::width;
-    alignas(64) float zs[N];
-    alignas(64) std::uint32_t rgba[N];
-    const auto at = [&](int i) {
-        const int row = bt.height - 1 - (box.y0 + i / tile_width);
-        return std::size_t(row) * std::size_t(bt.width) + std::size_t(box.x0 + i % tile_width);
-    };
-    const std::uint32_t covered = cover.bits();
-    counts.fragments += unsigned(std::popcount(covered));
-    std::uint32_t pass = covered;
-    depth_lanes(p, l1, l2).store(zs);
+SCANRAST_LANE_INLINE void shade_tile(const BandTarget& bt, const LanePlanes& p, const RasterState& s, const PixelRect& tile,
+                                     simd::M cover, simd::F l1, simd::F l2, ShadeCounts& counts) {
+    using simd::F;
+    using simd::M;
+    // Window row y0 is memory row H - 1 - y0; the rows above it come before it.
+    const std::size_t at = std::size_t(bt.height - 1 - tile.y0) * std::size_t(bt.width) + std::size_t(tile.x0);
+    const std::ptrdiff_t up = -std::ptrdiff_t(bt.width);
+    const F z = depth_lanes(p, l1, l2);
+    counts.fragments += unsigned(std::popcount(cover.bits()));
+    M pass = cover;
     if (s.depth_test) {
-        pass = 0;
-        for (std::uint32_t b = covered; b != 0; b &= b - 1) {
-            const int i = std::countr_zero(b);
-            if (depth_pass_one<Func>(zs[i], bt.depth[at(i)])) pass |= 1u << i;
-        }
-        if (pass == 0) return;
+        pass = pass & depth_pass<Func>(z, F::load_rows(bt.depth + at, up, cover));
+        if (!pass.any()) return;
+        if (s.depth_write) z.store_rows(bt.depth + at, up, pass);
     }
-    counts.passed += unsigned(std::popcount(pass));
-    colour_lanes(p, l1, l2).store(reinterpret_cast<std::int32_t*>(rgba));
-    for (std::uint32_t b = pass; b != 0; b &= b - 1) {
-        const int i = std::countr_zero(b);
-        const std::size_t a = at(i);
-        if (s.depth_test && s.depth_write) bt.depth[a] = zs[i];
-        std::memcpy(bt.colour + a, rgba + i, sizeof(std::uint32_t));
-    }
+    counts.passed += unsigned(std::popcount(pass.bits()));
+    colour_lanes(p, l1, l2).store_rows(bt.colour + at, up, pass);
 }
 
 // The edges and box of a large triangle as for_each_span takes them.
@@ -348,39 +322,36 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
                 return counts;
             }
         }
-        const I r0 = I::ramp() * I::set1(step_x[0]), r1 = I::ramp() * I::set1(step_x[1]),
-                r2 = I::ramp() * I::set1(step_x[2]);
-        int py = box.y0, x = box.x0 - N;
-        I e1, e2;
-        M cover;
-        // Advances (x, py) to the next vector of the box that covers a pixel.
-        const auto next = [&]() SCANRAST_LAMBDA_INLINE {
-            for (;;) {
-                x += N;
-                if (x >= box.x1) {
-                    x = box.x0;
-                    if (++py >= box.y1) return false;
+        // Row by row from the box's lower left: the edge values step by a
+        // per lane and b per row; a vector is covered where no edge value is
+        // negative (the sign bit of their or). The planes are set up at the
+        // first covered vector (many tiny triangles cover none).
+        const I zero = I::set1(0);
+        I lane_x[3], vector_x[3];
+        for (int i = 0; i < 3; ++i) {
+            lane_x[i] = I::ramp() * I::set1(step_x[i]);
+            vector_x[i] = I::set1(step_x[i] * N);
+        }
+        std::optional<LanePlanes> planes;
+        F inv_area = F::set1(0.0f);
+        for (int py = box.y0; py < box.y1; ++py) {
+            const std::int32_t dy = py - box.y0;
+            I e0 = I::set1(row0[0] + step_y[0] * dy) + lane_x[0];
+            I e1 = I::set1(row0[1] + step_y[1] * dy) + lane_x[1];
+            I e2 = I::set1(row0[2] + step_y[2] * dy) + lane_x[2];
+            for (int x = box.x0; x < box.x1; x += N, e0 = e0 + vector_x[0], e1 = e1 + vector_x[1], e2 = e2 + vector_x[2]) {
+                const M cover = ((e0 | e1 | e2) >= zero) & M::first(box.x1 - x);
+                if (!cover.any()) continue;
+                if (!planes) {
+                    planes.emplace(t, s, provoking, lit);
+                    inv_area = F::set1(float(1.0 / double(area)));
                 }
-                const std::int32_t dx = x - box.x0, dy = py - box.y0;
-                const I e0 = I::set1(row0[0] + step_x[0] * dx + step_y[0] * dy) + r0;
-                e1 = I::set1(row0[1] + step_x[1] * dx + step_y[1] * dy) + r1;
-                e2 = I::set1(row0[2] + step_x[2] * dx + step_y[2] * dy) + r2;
-                const I zero = I::set1(0);
-                cover = (e0 >= zero) & (e1 >= zero) & (e2 >= zero) & M::first(box.x1 - x);
-                if (cover.any()) return true;
+                // Undo the bias for the barycentrics: E = (E + bias) - bias.
+                const F l1 = simd::to_float(e1 - I::set1(std::int32_t(e[1].bias))) * inv_area;
+                const F l2 = simd::to_float(e2 - I::set1(std::int32_t(e[2].bias))) * inv_area;
+                shade_lanes<Func>(bt, *planes, s, x, bt.height - 1 - py, cover, l1, l2, counts);
             }
-        };
-        // The planes are set up at the first covered pixel (many tiny
-        // triangles cover none), in a local that stays in registers.
-        if (!next()) return counts;
-        const LanePlanes planes(t, s, provoking, lit);
-        const F inv_area = F::set1(float(1.0 / double(area)));
-        do {
-            // Undo the bias for the barycentrics: E = (E + bias) - bias.
-            const F l1 = simd::to_float(e1 - I::set1(std::int32_t(e[1].bias))) * inv_area;
-            const F l2 = simd::to_float(e2 - I::set1(std::int32_t(e[2].bias))) * inv_area;
-            shade_lanes<Func>(bt, planes, s, x, bt.height - 1 - py, cover, l1, l2, counts);
-        } while (next());
+        }
         return counts;
     }
     // Large: the exact span per row, then lanes along it.

@@ -7,6 +7,7 @@
 // path is written once over these types; the choice changes no public type.
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 
@@ -62,6 +63,22 @@ namespace scanrast::detail::simd {
 inline constexpr int width = SCANRAST_SIMD_WIDTH;
 inline constexpr int double_width = width > 1 ? width / 2 : 1;
 
+// The row moves below are a few instructions each, but long enough that
+// GCC would call them, passing the lanes through memory.
+#if defined(__GNUC__)
+#define SCANRAST_ROWS_INLINE [[gnu::always_inline]] inline
+#else
+#define SCANRAST_ROWS_INLINE inline
+#endif
+
+// Row `row` of lanes in rows of 4 (load_rows, store_rows): p + row * stride
+// when the row has a lane in `mask`, else p, so that a row beyond the
+// buffer (every lane of it masked) makes no pointer outside it.
+template <class T>
+inline T* row_address(T* p, std::ptrdiff_t stride, std::uint32_t mask, int row) {
+    return (mask >> (4 * row) & 15u) != 0 ? p + row * stride : p;
+}
+
 #if SCANRAST_SIMD_WIDTH == 16
 inline constexpr const char* name = "avx512";
 struct M {
@@ -82,6 +99,33 @@ struct F {
     static F load(const float* p, M m) { return {_mm512_maskz_loadu_ps(m.m, p)}; }
     void store(float* p) const { _mm512_storeu_ps(p, v); }
     void store(float* p, M m) const { _mm512_mask_storeu_ps(p, m.m, v); }
+    // Lanes in rows of 4: lane i is p[(i / 4) * stride + i % 4] (see row_address).
+#if defined(__AVX512VL__)
+    SCANRAST_ROWS_INLINE static F load_rows(const float* p, std::ptrdiff_t stride, M m) {
+        __m512 r = _mm512_castps128_ps512(_mm_maskz_loadu_ps(__mmask8(m.m & 15u), p));
+        r = _mm512_insertf32x4(r, _mm_maskz_loadu_ps(__mmask8(m.m >> 4 & 15u), row_address(p, stride, m.m, 1)), 1);
+        r = _mm512_insertf32x4(r, _mm_maskz_loadu_ps(__mmask8(m.m >> 8 & 15u), row_address(p, stride, m.m, 2)), 2);
+        return {_mm512_insertf32x4(r, _mm_maskz_loadu_ps(__mmask8(m.m >> 12), row_address(p, stride, m.m, 3)), 3)};
+    }
+    SCANRAST_ROWS_INLINE void store_rows(float* p, std::ptrdiff_t stride, M m) const {
+        _mm_mask_storeu_ps(p, __mmask8(m.m & 15u), _mm512_castps512_ps128(v));
+        _mm_mask_storeu_ps(row_address(p, stride, m.m, 1), __mmask8(m.m >> 4 & 15u), _mm512_extractf32x4_ps(v, 1));
+        _mm_mask_storeu_ps(row_address(p, stride, m.m, 2), __mmask8(m.m >> 8 & 15u), _mm512_extractf32x4_ps(v, 2));
+        _mm_mask_storeu_ps(row_address(p, stride, m.m, 3), __mmask8(m.m >> 12), _mm512_extractf32x4_ps(v, 3));
+    }
+#else  // AVX-512F alone has no 128-bit masked moves: a masked gather and scatter
+    static __m512i row_offsets(std::ptrdiff_t stride) {
+        const __m512i i = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+        return _mm512_add_epi32(_mm512_and_si512(i, _mm512_set1_epi32(3)),
+                                _mm512_mullo_epi32(_mm512_srli_epi32(i, 2), _mm512_set1_epi32(std::int32_t(stride))));
+    }
+    SCANRAST_ROWS_INLINE static F load_rows(const float* p, std::ptrdiff_t stride, M m) {
+        return {_mm512_mask_i32gather_ps(_mm512_setzero_ps(), m.m, row_offsets(stride), p, 4)};
+    }
+    SCANRAST_ROWS_INLINE void store_rows(float* p, std::ptrdiff_t stride, M m) const {
+        _mm512_mask_i32scatter_ps(p, m.m, row_offsets(stride), v, 4);
+    }
+#endif
     static F ramp() { return {_mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15)}; }
     friend F operator+(F a, F b) { return {_mm512_add_ps(a.v, b.v)}; }
     friend F operator-(F a, F b) { return {_mm512_sub_ps(a.v, b.v)}; }
@@ -108,6 +152,16 @@ struct I {
     static I load(const std::int32_t* p) { return {_mm512_loadu_si512(p)}; }
     void store(std::int32_t* p) const { _mm512_storeu_si512(p, v); }
     void store(std::uint32_t* p, M m) const { _mm512_mask_storeu_epi32(p, m.m, v); }
+    SCANRAST_ROWS_INLINE void store_rows(std::uint32_t* p, std::ptrdiff_t stride, M m) const {  // as F::store_rows
+#if defined(__AVX512VL__)
+        _mm_mask_storeu_epi32(p, __mmask8(m.m & 15u), _mm512_castsi512_si128(v));
+        _mm_mask_storeu_epi32(row_address(p, stride, m.m, 1), __mmask8(m.m >> 4 & 15u), _mm512_extracti32x4_epi32(v, 1));
+        _mm_mask_storeu_epi32(row_address(p, stride, m.m, 2), __mmask8(m.m >> 8 & 15u), _mm512_extracti32x4_epi32(v, 2));
+        _mm_mask_storeu_epi32(row_address(p, stride, m.m, 3), __mmask8(m.m >> 12), _mm512_extracti32x4_epi32(v, 3));
+#else
+        _mm512_mask_i32scatter_epi32(p, m.m, F::row_offsets(stride), v, 4);
+#endif
+    }
     static I ramp() { return {_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15)}; }
     // Lanes base[index[i]].
     static I gather(const std::int32_t* base, I index) { return {_mm512_i32gather_epi32(index.v, base, 4)}; }
@@ -223,6 +277,8 @@ struct M {
             _mm256_cmpgt_epi32(_mm256_set1_epi32(n), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)))};
     }
     __m256i as_int() const { return _mm256_castps_si256(m); }
+    __m128i low() const { return _mm256_castsi256_si128(as_int()); }  // lanes 0-3, 4-7
+    __m128i high() const { return _mm256_extractf128_si256(as_int(), 1); }
 };
 struct F {
     __m256 v;
@@ -231,6 +287,15 @@ struct F {
     static F load(const float* p, M m) { return {_mm256_maskload_ps(p, m.as_int())}; }
     void store(float* p) const { _mm256_storeu_ps(p, v); }
     void store(float* p, M m) const { _mm256_maskstore_ps(p, m.as_int(), v); }
+    // Lanes in rows of 4: lane i is p[(i / 4) * stride + i % 4] (see row_address).
+    SCANRAST_ROWS_INLINE static F load_rows(const float* p, std::ptrdiff_t stride, M m) {
+        const __m128 lo = _mm_maskload_ps(p, m.low());
+        return {_mm256_insertf128_ps(_mm256_castps128_ps256(lo), _mm_maskload_ps(row_address(p, stride, m.bits(), 1), m.high()), 1)};
+    }
+    SCANRAST_ROWS_INLINE void store_rows(float* p, std::ptrdiff_t stride, M m) const {
+        _mm_maskstore_ps(p, m.low(), _mm256_castps256_ps128(v));
+        _mm_maskstore_ps(row_address(p, stride, m.bits(), 1), m.high(), _mm256_extractf128_ps(v, 1));
+    }
     static F ramp() { return {_mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7)}; }
     friend F operator+(F a, F b) { return {_mm256_add_ps(a.v, b.v)}; }
     friend F operator-(F a, F b) { return {_mm256_sub_ps(a.v, b.v)}; }
@@ -258,6 +323,10 @@ struct I {
     static I load(const std::int32_t* p) { return {_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p))}; }
     void store(std::int32_t* p) const { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v); }
     void store(std::uint32_t* p, M m) const { _mm256_maskstore_epi32(reinterpret_cast<int*>(p), m.as_int(), v); }
+    SCANRAST_ROWS_INLINE void store_rows(std::uint32_t* p, std::ptrdiff_t stride, M m) const {  // as F::store_rows
+        _mm_maskstore_epi32(reinterpret_cast<int*>(p), m.low(), _mm256_castsi256_si128(v));
+        _mm_maskstore_epi32(reinterpret_cast<int*>(row_address(p, stride, m.bits(), 1)), m.high(), _mm256_extracti128_si256(v, 1));
+    }
     static I ramp() { return {_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)}; }
     static I gather(const std::int32_t* base, I index) { return {_mm256_i32gather_epi32(base, index.v, 4)}; }
     friend I operator*(I a, I b) { return {_mm256_mullo_epi32(a.v, b.v)}; }
@@ -355,6 +424,9 @@ struct F {
         for (int i = 0; i < 4; ++i)
             if (m.bits() & (1u << i)) p[i] = t[i];
     }
+    // Lanes in rows of 4: one row.
+    static F load_rows(const float* p, std::ptrdiff_t, M m) { return load(p, m); }
+    void store_rows(float* p, std::ptrdiff_t, M m) const { store(p, m); }
     static F ramp() { return {_mm_setr_ps(0, 1, 2, 3)}; }
     friend F operator+(F a, F b) { return {_mm_add_ps(a.v, b.v)}; }
     friend F operator-(F a, F b) { return {_mm_sub_ps(a.v, b.v)}; }
@@ -388,6 +460,7 @@ struct I {
         for (int i = 0; i < 4; ++i)
             if (m.bits() & (1u << i)) std::memcpy(p + i, t + i, 4);  // p may point into RGBA8 pixels
     }
+    void store_rows(std::uint32_t* p, std::ptrdiff_t, M m) const { store(p, m); }
     static I ramp() { return {_mm_setr_epi32(0, 1, 2, 3)}; }
     static I gather(const std::int32_t* base, I index) {
         alignas(16) std::int32_t k[4];
@@ -484,6 +557,9 @@ struct F {
     void store(float* p, M m) const {
         if (m.m) *p = v;
     }
+    // Lanes in rows of 4: one row of one lane.
+    static F load_rows(const float* p, std::ptrdiff_t, M m) { return load(p, m); }
+    void store_rows(float* p, std::ptrdiff_t, M m) const { store(p, m); }
     static F ramp() { return {0.0f}; }
     friend F operator+(F a, F b) { return {a.v + b.v}; }
     friend F operator-(F a, F b) { return {a.v - b.v}; }
@@ -512,6 +588,7 @@ struct I {
     void store(std::uint32_t* p, M m) const {
         if (m.m) std::memcpy(p, &v, 4);  // p may point into RGBA8 pixels
     }
+    void store_rows(std::uint32_t* p, std::ptrdiff_t, M m) const { store(p, m); }
     static I ramp() { return {0}; }
     static I gather(const std::int32_t* base, I index) { return {base[index.v]}; }
     friend I operator*(I a, I b) { return {std::int32_t(std::uint32_t(a.v) * std::uint32_t(b.v))}; }
