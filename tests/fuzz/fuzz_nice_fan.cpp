@@ -86,6 +86,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // counted. The fan tiles where every triangle, as drawn (clipped and
     // snapped), winds counter-clockwise without folding over itself.
     bool tiles = true;
+    std::vector<std::vector<glm::i64vec2>> drawn;  // each triangle's polygon as drawn (clipped, snapped)
     const scanrast::ClipVolume volume =
         scanrast::clip_volume(target.viewport.x, target.viewport.y, target.viewport.width, target.viewport.height);
     for (std::size_t i = 0; i < tris.size() && tiles; i += 3) {
@@ -110,6 +111,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         for (int k = 1; k + 1 < poly.count; ++k)
             flat = flat && (x[k] - x[0]) * (y[k + 1] - y[0]) == (x[k + 1] - x[0]) * (y[k] - y[0]);
         const scanrast::Fan f = scanrast::fan_pieces(x, y, poly.count);
+        drawn.emplace_back();
+        for (int k = 0; k < poly.count; ++k) drawn.back().push_back({x[k], y[k]});
         tiles = tiles && (poly.count < 3 || flat ||
                           (f.winding > 0 && !f.folded && f.keep == (1u << (poly.count - 2)) - 1u));
     }
@@ -119,14 +122,54 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const scanrast::Stats rs = scanrast::draw_triangles(ref, std::span<const scanrast::ClipVertex>(tris), o,
                                                         fuzz::CheckingShader{&target, &count});
     fuzz::check_drawn(rs, n, target, ref, "reference");
+    // Snapping moves each drawn vertex by at most half a subpixel step in x
+    // and y, so each drawn edge lies within 0.71 subpixel steps of the exact
+    // one. The exact pieces tile; a pixel centre where the drawn ones do not
+    // (covered twice, or not at all) is within that distance of a drawn edge:
+    // of all but one of the pieces covering it, or of some piece. Only
+    // pixels deeper inside than one step count.
+    const auto near_edge = [](const std::vector<glm::i64vec2>& poly, glm::dvec2 p) {
+        for (std::size_t k = 0; k < poly.size(); ++k) {
+            const glm::dvec2 a(poly[k]), b(poly[(k + 1) % poly.size()]);
+            const glm::dvec2 ab = b - a;
+            const double len2 = glm::dot(ab, ab);
+            const double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+            if (glm::length(p - (a + t * ab)) <= 1.0) return true;
+        }
+        return false;
+    };
+    const auto deep_inside = [&](const std::vector<glm::i64vec2>& poly, glm::dvec2 p) {
+        if (poly.size() < 3 || near_edge(poly, p)) return false;
+        int winding = 0;  // p is on no edge: the crossing count decides
+        for (std::size_t k = 0; k < poly.size(); ++k) {
+            const glm::dvec2 a(poly[k]), b(poly[(k + 1) % poly.size()]);
+            const double cross = (b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y);  // > 0: p left of a -> b
+            if (a.y <= p.y && b.y > p.y && cross > 0) ++winding;
+            if (a.y > p.y && b.y <= p.y && cross < 0) --winding;
+        }
+        return winding != 0;
+    };
+    bool excused = false;  // a pixel whose count snapping explains
     for (int y = 0; y < target.height; ++y)
         for (int x = 0; x < target.width; ++x) {
             const int k = count[std::size_t(y) * std::size_t(target.width) + std::size_t(x)];
             const std::string at = "(" + std::to_string(x) + ", " + std::to_string(y) + ") covered " +
                                    std::to_string(k) + " times";
             if (!tiles) continue;
-            fuzz::check(k <= 1, "a pixel covered more than once by the fan", at);
-            if (inside && target.in_scissor(x, y)) fuzz::check(k == 1, "a pixel of the fan not covered", at);
+            const bool expected = !(inside && target.in_scissor(x, y)) ? k <= 1 : k == 1;
+            if (expected) continue;
+            // The centre of pixel (x, y) in 16.8 window coordinates.
+            const glm::dvec2 centre_px(double(x) * scanrast::subpixel_one, double(y) * scanrast::subpixel_one);
+            int deep = 0, near = 0;
+            for (const auto& poly : drawn) {
+                deep += deep_inside(poly, centre_px) ? 1 : 0;
+                near += poly.size() >= 3 && near_edge(poly, centre_px) ? 1 : 0;
+            }
+            fuzz::check(k <= deep + near && deep <= 1 && (k != 0 || (near > 0 && deep == 0)),
+                        k > 1 ? "a pixel covered more than once by the fan, away from the snapped edges"
+                              : "a pixel of the fan not covered, away from the snapped edges",
+                        at);
+            excused = true;
         }
 
     scanrast::Framebuffer fast = target.make();
@@ -143,7 +186,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             fuzz::check(a == b, "the paths cover a pixel differently",
                         "(" + std::to_string(x) + ", " + std::to_string(y) + ")");
         }
-    if (inside && tiles)
+    if (inside && tiles && !excused)
         fuzz::check(rs.fragments_shaded == std::uint64_t(target.scissor_area()), "fan fragments != pixels");
     return 0;
 }
