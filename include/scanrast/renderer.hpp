@@ -45,6 +45,15 @@ namespace detail {
 inline constexpr int band_rows = 32;                 // rows of one band: its colour and depth stay in L2
 inline constexpr std::size_t vertex_chunk = 4096;   // vertices per task (a multiple of every simd width)
 inline constexpr std::size_t triangle_chunk = 8192;  // triangles per binning task
+inline constexpr std::size_t prefetch_distance = 8;  // triangles of a band between a prefetch and its use
+
+inline void prefetch(const void* p) noexcept {
+#if defined(__GNUC__)
+    __builtin_prefetch(p);
+#else
+    (void)p;
+#endif
+}
 
 struct FastDraw {
     const Mesh* mesh = nullptr;
@@ -53,6 +62,7 @@ struct FastDraw {
     CullMode cull = CullMode::back;
     FrontFace front_face = FrontFace::ccw;
     VertexArrays vertices;
+    std::uint32_t any_code = 0;  // the or of the vertices' outcodes (0: no vertex needs clipping or dropping)
 };
 
 // One binned triangle in 16 bytes: its vertices, counter-clockwise, in the
@@ -282,7 +292,9 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
             const I ya = I::gather(words + 1, ka), yb = I::gather(words + 1, kb), yc = I::gather(words + 1, kc);
             xa.store(x[0]), xb.store(x[1]), xc.store(x[2]);
             ya.store(y[0]), yb.store(y[1]), yc.store(y[2]);
-            const I code = I::gather(words + 7, ka) | I::gather(words + 7, kb) | I::gather(words + 7, kc);
+            // The outcodes only when some vertex of the draw has one.
+            const I code = d.any_code == 0 ? zero
+                                           : I::gather(words + 7, ka) | I::gather(words + 7, kb) | I::gather(words + 7, kc);
             const std::uint32_t special = (code >= I::set1(1)).bits();
             std::uint32_t pos = 0, neg = 0;
             for (int h = 0; h < N; h += DW) {
@@ -411,12 +423,16 @@ public:
         std::vector<std::pair<std::size_t, std::size_t>> vtasks;
         for (std::size_t i = 0; i < draws_used_; ++i)
             for (std::size_t b = 0; b < draws_[i]->mesh->positions.size(); b += detail::vertex_chunk) vtasks.push_back({i, b});
+        std::vector<std::uint32_t> vcodes(vtasks.size());
         pool_.parallel_for(vtasks.size(), [&](std::size_t k) {
             const detail::FastDraw& d = *draws_[vtasks[k].first];
             const std::size_t b = vtasks[k].second;
-            detail::fast_vertex_stage(*d.mesh, d.uniforms, b, std::min(b + detail::vertex_chunk, d.mesh->positions.size()),
-                                      draws_[vtasks[k].first]->vertices);
+            vcodes[k] = detail::fast_vertex_stage(*d.mesh, d.uniforms, b,
+                                                  std::min(b + detail::vertex_chunk, d.mesh->positions.size()),
+                                                  draws_[vtasks[k].first]->vertices);
         });
+        for (std::size_t i = 0; i < draws_used_; ++i) draws_[i]->any_code = 0;
+        for (std::size_t k = 0; k < vtasks.size(); ++k) draws_[vtasks[k].first]->any_code |= vcodes[k];
         const auto t1 = std::chrono::steady_clock::now();
         // 2. Assembly, cull & clip, binning.
         std::size_t nchunks = 0;
@@ -480,8 +496,17 @@ public:
                 const detail::BandTarget bt{colour, depth, width, height, clip};
                 const detail::FastDraw& draw = *ch.draw;
                 const detail::VertexUniforms* lit = draw.uniforms.per_pixel ? &draw.uniforms : nullptr;
-                for (const std::uint32_t r : ch.bins[b]) {
-                    const detail::TriRecord& rec = ch.records[r];
+                const std::vector<std::uint32_t>& bin = ch.bins[b];
+                const detail::PackedVertex* mesh_vertices = draw.vertices.v.data();
+                for (std::size_t i = 0; i < bin.size(); ++i) {
+                    // The vertices of a triangle a few ahead are fetched while this one is drawn:
+                    // the band reads them in an order the hardware cannot guess.
+                    if (i + detail::prefetch_distance < bin.size()) {
+                        const detail::TriRecord& ahead = ch.records[bin[i + detail::prefetch_distance]];
+                        if ((ahead.flags & 3u) == detail::record_mesh)
+                            for (int k = 0; k < 3; ++k) detail::prefetch(mesh_vertices + ahead.v[k]);
+                    }
+                    const detail::TriRecord& rec = ch.records[bin[i]];
                     const std::uint32_t kind = rec.flags & 3u;
                     if (kind == detail::record_folded) {
                         detail::rasterize_folded(ch.folds[rec.v[0]], draw, bt, counts);

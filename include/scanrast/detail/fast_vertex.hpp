@@ -259,8 +259,9 @@ inline std::uint64_t spread_bits(std::uint32_t bits) noexcept {
 
 // Vertices [begin, end) of `mesh` (end - begin <= simd::width... any count)
 // into `out` at the same indices. `out` is sized padded(vertex count).
-inline void fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u, std::size_t begin, std::size_t end,
-                              VertexArrays& out) {
+// Returns the or of their outcodes: 0 when every vertex is inside every plane.
+inline std::uint32_t fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u, std::size_t begin, std::size_t end,
+                                       VertexArrays& out) {
     using simd::D;
     using simd::F;
     constexpr int N = simd::width, DW = simd::double_width;
@@ -304,6 +305,7 @@ inline void fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u, std::si
         }
         waiting = 0;
     };
+    simd::I codes_seen = simd::I::set1(0);
     for (std::size_t base = begin; base < end; base += N) {
         const std::size_t n = std::min<std::size_t>(N, end - base);
         Batch& b = batches[waiting];
@@ -382,6 +384,7 @@ inline void fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u, std::si
             for (std::size_t i = 0; i < std::size_t(N); ++i)
                 if (!std::isfinite(cx[i]) || !std::isfinite(cy[i]) || !std::isfinite(cz[i]) || !std::isfinite(cw[i]))
                     code[i] = outcode_non_finite | 0x7ffu;
+        codes_seen = codes_seen | simd::I::load(reinterpret_cast<const std::int32_t*>(code));
         // Colour.
         if (u.lighting) {
             const lanes::V3 p = lanes::transform(u.model_view, {F::load(px), F::load(py), F::load(pz)});
@@ -406,6 +409,11 @@ inline void fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u, std::si
         store(b);
     }
     light_waiting();
+    alignas(64) std::int32_t seen[N];
+    codes_seen.store(seen);
+    std::uint32_t any = 0;
+    for (const std::int32_t c : seen) any |= std::uint32_t(c);
+    return any;
 }
 
 }  // namespace scanrast::detail
