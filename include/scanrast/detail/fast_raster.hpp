@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
-#include <cstring>
 #include <optional>
 
 #include "../framebuffer.hpp"
@@ -134,27 +133,6 @@ SCANRAST_LANE_INLINE simd::F depth_lanes(const LanePlanes& p, simd::F l1, simd::
     return simd::clamp01(simd::fmadd(l2, p.d2[0], simd::fmadd(l1, p.d1[0], p.base[0])));
 }
 
-// Shades lanes [x, x + width) of row `row` (memory row) given coverage `cover`
-// and barycentrics l1, l2.
-template <DepthFunc Func>
-SCANRAST_LANE_INLINE void shade_lanes(const BandTarget& bt, const LanePlanes& p, const RasterState& s, int x, int row, simd::M cover,
-                        simd::F l1, simd::F l2, ShadeCounts& counts) {
-    using simd::F;
-    using simd::M;
-    const std::size_t at = std::size_t(row) * std::size_t(bt.width) + std::size_t(x);
-    const F z = depth_lanes(p, l1, l2);
-    counts.fragments += unsigned(std::popcount(cover.bits()));
-    M pass = cover;
-    if (s.depth_test) {
-        const F stored = F::load(bt.depth + at, cover);
-        pass = pass & depth_pass<Func>(z, stored);
-        if (!pass.any()) return;
-        if (s.depth_write) z.store(bt.depth + at, pass);
-    }
-    counts.passed += unsigned(std::popcount(pass.bits()));
-    colour_lanes(p, l1, l2).store(bt.colour + at, pass);
-}
-
 // A tiny triangle's bounding box in at most 2 x 2 vectors of
 // tile_width x tile_height pixels: lane i is pixel (x0 + i % tile_width,
 // y0 + i / tile_width) of its tile, so each row of a tile is tile_width
@@ -163,24 +141,34 @@ SCANRAST_LANE_INLINE void shade_lanes(const BandTarget& bt, const LanePlanes& p,
 inline constexpr int tile_width = 4;
 inline constexpr int tile_height = simd::width / tile_width;  // 4 with AVX-512, 2 with AVX2
 
-template <DepthFunc Func>
-SCANRAST_LANE_INLINE void shade_tile(const BandTarget& bt, const LanePlanes& p, const RasterState& s, const PixelRect& tile,
-                                     simd::M cover, simd::F l1, simd::F l2, ShadeCounts& counts) {
+// Shades the lanes whose first pixel is x of row `row` (memory row), given
+// coverage `cover` and barycentrics l1, l2: one row of pixels side by side,
+// or (Tile) a tile, its rows of lanes going up the window (back in memory).
+template <DepthFunc Func, bool Tile = false>
+SCANRAST_LANE_INLINE void shade_lanes(const BandTarget& bt, const LanePlanes& p, const RasterState& s, int x, int row,
+                                      simd::M cover, simd::F l1, simd::F l2, ShadeCounts& counts) {
     using simd::F;
     using simd::M;
-    // Window row y0 is memory row H - 1 - y0; the rows above it come before it.
-    const std::size_t at = std::size_t(bt.height - 1 - tile.y0) * std::size_t(bt.width) + std::size_t(tile.x0);
+    const std::size_t at = std::size_t(row) * std::size_t(bt.width) + std::size_t(x);
     const std::ptrdiff_t up = -std::ptrdiff_t(bt.width);
     const F z = depth_lanes(p, l1, l2);
     counts.fragments += unsigned(std::popcount(cover.bits()));
     M pass = cover;
     if (s.depth_test) {
-        pass = pass & depth_pass<Func>(z, F::load_rows(bt.depth + at, up, cover));
+        F stored;
+        if constexpr (Tile) stored = F::load_rows(bt.depth + at, up, cover);
+        else stored = F::load(bt.depth + at, cover);
+        pass = pass & depth_pass<Func>(z, stored);
         if (!pass.any()) return;
-        if (s.depth_write) z.store_rows(bt.depth + at, up, pass);
+        if (s.depth_write) {
+            if constexpr (Tile) z.store_rows(bt.depth + at, up, pass);
+            else z.store(bt.depth + at, pass);
+        }
     }
     counts.passed += unsigned(std::popcount(pass.bits()));
-    colour_lanes(p, l1, l2).store_rows(bt.colour + at, up, pass);
+    const simd::I rgba = colour_lanes(p, l1, l2);
+    if constexpr (Tile) rgba.store_rows(bt.colour + at, up, pass);
+    else rgba.store(bt.colour + at, pass);
 }
 
 // The edges and box of a large triangle as for_each_span takes them.
@@ -317,7 +305,8 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
                 for (int k = 0; k < n; ++k) {
                     const F l1 = simd::to_float(tile_e1[k] - I::set1(std::int32_t(e[1].bias))) * inv_area;
                     const F l2 = simd::to_float(tile_e2[k] - I::set1(std::int32_t(e[2].bias))) * inv_area;
-                    shade_tile<Func>(bt, planes, s, tiles[k], covers[k], l1, l2, counts);
+                    shade_lanes<Func, true>(bt, planes, s, tiles[k].x0, bt.height - 1 - tiles[k].y0, covers[k], l1, l2,
+                                            counts);
                 }
                 return counts;
             }
