@@ -7,7 +7,8 @@
 //   flush(framebuffer)    runs them all:
 //     1. vertex stage in batches of simd::width vertices (threads share the batches)
 //     2. assembly, cull & clip and the facing test per chunk of triangles,
-//        each chunk binning its triangles into bands of rows
+//        each chunk binning its triangles into bands of rows (a small draw
+//        is lit and binned by one task, while its vertices are in cache)
 //     3. per band (one thread each, any order): the clear, then every
 //        triangle of every chunk in submission order
 //
@@ -45,6 +46,7 @@ namespace detail {
 inline constexpr int band_rows = 32;                 // rows of one band: its colour and depth stay in L2
 inline constexpr std::size_t vertex_chunk = 4096;   // vertices per task (a multiple of every simd width)
 inline constexpr std::size_t triangle_chunk = 8192;  // triangles per binning task
+inline constexpr std::size_t small_draw_vertices = 16384;  // a draw lit and binned by one task
 inline constexpr std::size_t prefetch_distance = 8;  // triangles of a band between a prefetch and its use
 
 inline void prefetch(const void* p) noexcept {
@@ -214,6 +216,49 @@ inline void rasterize_folded(const FoldedPolygon& f, const FastDraw& d, const Ba
     counts.passed += n.passed;
 }
 
+// The lanes whose triangle has a box of at most 4 x 4 pixels (x0, y0, w,
+// h) and covers none of its pixel centres: a fifth of the visible triangles
+// of a dense mesh, which need no record and no rasterizer. Every pixel is
+// tested with the rasterizer's exact edge functions and fill rule, one
+// triangle per lane, in 32 bits: such a box means an extent below 5
+// pixels, so every product is below 2^22.
+inline std::uint32_t covers_no_pixel(simd::I xa, simd::I ya, simd::I xb, simd::I yb, simd::I xc, simd::I yc,
+                                     simd::I x0, simd::I y0, simd::I w, simd::I h) {
+    using simd::I;
+    using simd::M;
+    constexpr int tile = 4;
+    const I zero = I::set1(0), minus_one = I::set1(-1);
+    const M small = (I::set1(tile) >= w) & (I::set1(tile) >= h);
+    if (!small.any()) return 0;
+    // Counter-clockwise order: a clockwise triangle's edges reversed, i.e.
+    // each edge's dx, dy and values negated (s = -1), as the record's swap of
+    // its second and third vertex does.
+    const I s = ((xb - xa) * (yc - ya) - (xc - xa) * (yb - ya)).shr<31>() | I::set1(1);
+    const I from_x[3] = {xb, xc, xa}, from_y[3] = {yb, yc, ya}, to_x[3] = {xc, xa, xb}, to_y[3] = {yc, ya, yb};
+    const I px = x0.shl<subpixel_bits>(), py = y0.shl<subpixel_bits>();
+    I row[3], step_x[3], step_y[3];
+    for (int i = 0; i < 3; ++i) {
+        const I dx = (to_x[i] - from_x[i]) * s, dy = (to_y[i] - from_y[i]) * s;
+        // E + bias >= 0 inside, bias 0 for a left or bottom edge (edge_function), else -1.
+        const M owns = ~(dy >= zero) | ((dy >= zero) & (zero >= dy) & ~(zero >= dx));
+        const I bias = simd::as_int(simd::select(owns, simd::as_float(zero), simd::as_float(minus_one)));
+        row[i] = dx * (py - from_y[i]) - dy * (px - from_x[i]) + bias;
+        step_x[i] = zero - dy.shl<subpixel_bits>();
+        step_y[i] = dx.shl<subpixel_bits>();
+    }
+    M covered = ~small;  // lanes not tested count as covered
+    for (int ty = 0; ty < tile; ++ty) {
+        const M in_rows = h >= I::set1(ty + 1);
+        I e0 = row[0], e1 = row[1], e2 = row[2];
+        for (int tx = 0; tx < tile; ++tx) {
+            covered = covered | (in_rows & (w >= I::set1(tx + 1)) & ((e0 | e1 | e2) >= zero));
+            e0 = e0 + step_x[0], e1 = e1 + step_x[1], e2 = e2 + step_x[2];
+        }
+        row[0] = row[0] + step_y[0], row[1] = row[1] + step_y[1], row[2] = row[2] + step_y[2];
+    }
+    return (~covered).bits();
+}
+
 inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
     const FastDraw& d = *c.draw;
     const VertexArrays& va = d.vertices;
@@ -311,14 +356,17 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
             degenerate += unsigned(std::popcount(plain & ~nonzero));
             culled += unsigned(std::popcount(nonzero & ~visible));
             rasterized += unsigned(std::popcount(visible));
+            std::uint32_t uncovered = 0;
             if (visible != 0) {  // the pixel box of each (as bin_visible)
                 const I round_up = I::set1(std::int32_t(subpixel_one - 1)), one_px = I::set1(1);
-                (simd::min(xa, simd::min(xb, xc)) + round_up).shr<subpixel_bits>().store(box[0]);
-                (simd::min(ya, simd::min(yb, yc)) + round_up).shr<subpixel_bits>().store(box[1]);
-                (simd::max(xa, simd::max(xb, xc)).shr<subpixel_bits>() + one_px).store(box[2]);
-                (simd::max(ya, simd::max(yb, yc)).shr<subpixel_bits>() + one_px).store(box[3]);
+                const I x0 = (simd::min(xa, simd::min(xb, xc)) + round_up).shr<subpixel_bits>();
+                const I y0 = (simd::min(ya, simd::min(yb, yc)) + round_up).shr<subpixel_bits>();
+                const I x1 = simd::max(xa, simd::max(xb, xc)).shr<subpixel_bits>() + one_px;
+                const I y1 = simd::max(ya, simd::max(yb, yc)).shr<subpixel_bits>() + one_px;
+                x0.store(box[0]), y0.store(box[1]), x1.store(box[2]), y1.store(box[3]);
+                uncovered = visible & covers_no_pixel(xa, ya, xb, yb, xc, yc, x0, y0, x1 - x0, y1 - y0);
             }
-            for (std::uint32_t b = visible | special; b != 0; b &= b - 1) {
+            for (std::uint32_t b = (visible & ~uncovered) | special; b != 0; b &= b - 1) {
                 const int k = std::countr_zero(b);
                 if (special >> k & 1u)
                     one(t + std::size_t(k));  // its indices are in range
@@ -342,7 +390,9 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
 
 }  // namespace detail
 
-// Where the last flush() spent its time (wall clock, milliseconds).
+// Where the last flush() spent its time (wall clock, milliseconds). Small
+// draws are binned in the vertex stage's tasks: their binning counts in
+// vertex_ms.
 struct FlushTimings {
     double vertex_ms = 0, bin_ms = 0, raster_ms = 0;
 };
@@ -418,30 +468,16 @@ public:
             d.uniforms.volume = clip_volume(v.x, v.y, v.width, v.height);
             d.vertices.resize(detail::padded(d.mesh->positions.size()), d.uniforms.per_pixel);
         }
-        const auto t0 = std::chrono::steady_clock::now();
-        // 1. Vertex stage.
-        std::vector<std::pair<std::size_t, std::size_t>> vtasks;
-        for (std::size_t i = 0; i < draws_used_; ++i)
-            for (std::size_t b = 0; b < draws_[i]->mesh->positions.size(); b += detail::vertex_chunk) vtasks.push_back({i, b});
-        std::vector<std::uint32_t> vcodes(vtasks.size());
-        pool_.parallel_for(vtasks.size(), [&](std::size_t k) {
-            const detail::FastDraw& d = *draws_[vtasks[k].first];
-            const std::size_t b = vtasks[k].second;
-            vcodes[k] = detail::fast_vertex_stage(*d.mesh, d.uniforms, b,
-                                                  std::min(b + detail::vertex_chunk, d.mesh->positions.size()),
-                                                  draws_[vtasks[k].first]->vertices);
-        });
-        for (std::size_t i = 0; i < draws_used_; ++i) draws_[i]->any_code = 0;
-        for (std::size_t k = 0; k < vtasks.size(); ++k) draws_[vtasks[k].first]->any_code |= vcodes[k];
-        const auto t1 = std::chrono::steady_clock::now();
-        // 2. Assembly, cull & clip, binning.
+        // The triangle chunks (binning tasks) of every draw.
         std::size_t nchunks = 0;
         for (std::size_t i = 0; i < draws_used_; ++i)
             nchunks += (draws_[i]->mesh->triangle_count() + detail::triangle_chunk - 1) / detail::triangle_chunk;
         if (chunks_.size() < nchunks) chunks_.resize(nchunks);
-        std::vector<PixelRect> scissors(draws_used_);
+        chunk_scissor_.resize(nchunks);
+        std::vector<std::size_t> first_chunk(draws_used_ + 1, 0);
         for (std::size_t i = 0, c = 0; i < draws_used_; ++i) {
-            scissors[i] = detail::scissor_of(draws_[i]->uniforms.viewport, width, height);
+            first_chunk[i] = c;
+            const PixelRect scissor = detail::scissor_of(draws_[i]->uniforms.viewport, width, height);
             const std::size_t n = draws_[i]->mesh->triangle_count();
             for (std::size_t b = 0; b < n; b += detail::triangle_chunk, ++c) {
                 detail::TriChunk& ch = chunks_[c];
@@ -456,11 +492,50 @@ public:
                 ch.folds.clear();
                 ch.stats = {};
                 ch.bad_index = SIZE_MAX;
-                chunk_scissor_.resize(nchunks);
-                chunk_scissor_[c] = scissors[i];
+                chunk_scissor_[c] = scissor;
             }
         }
-        pool_.parallel_for(nchunks, [&](std::size_t c) { detail::bin_chunk(chunks_[c], chunk_scissor_[c], bands); });
+        first_chunk[draws_used_] = nchunks;
+        const auto t0 = std::chrono::steady_clock::now();
+        // 1. Vertex stage. A small draw is one task that also bins its
+        // triangles, while its vertices are still in this core's cache; a
+        // large one is split into vertex chunks here and binned in step 2.
+        struct VertexTask {
+            std::size_t draw, begin, end;
+            bool bin;
+        };
+        std::vector<VertexTask> vtasks;
+        for (std::size_t i = 0; i < draws_used_; ++i) {
+            const std::size_t n = draws_[i]->mesh->positions.size();
+            if (n <= detail::small_draw_vertices)
+                vtasks.push_back({i, 0, n, true});
+            else
+                for (std::size_t b = 0; b < n; b += detail::vertex_chunk)
+                    vtasks.push_back({i, b, std::min(b + detail::vertex_chunk, n), false});
+        }
+        std::vector<std::uint32_t> vcodes(vtasks.size());
+        pool_.parallel_for(vtasks.size(), [&](std::size_t k) {
+            const VertexTask& task = vtasks[k];
+            detail::FastDraw& d = *draws_[task.draw];
+            vcodes[k] = detail::fast_vertex_stage(*d.mesh, d.uniforms, task.begin, task.end, d.vertices);
+            if (!task.bin) return;
+            d.any_code = vcodes[k];  // the whole draw's: this task is its only one
+            for (std::size_t c = first_chunk[task.draw]; c < first_chunk[task.draw + 1]; ++c)
+                detail::bin_chunk(chunks_[c], chunk_scissor_[c], bands);
+        });
+        for (std::size_t k = 0; k < vtasks.size(); ++k)
+            if (!vtasks[k].bin) draws_[vtasks[k].draw]->any_code = 0;
+        for (std::size_t k = 0; k < vtasks.size(); ++k)
+            if (!vtasks[k].bin) draws_[vtasks[k].draw]->any_code |= vcodes[k];
+        const auto t1 = std::chrono::steady_clock::now();
+        // 2. Assembly, cull & clip, binning of the large draws.
+        std::vector<std::size_t> bin_tasks;
+        for (std::size_t k = 0; k < vtasks.size(); ++k)
+            if (!vtasks[k].bin && vtasks[k].begin == 0)
+                for (std::size_t c = first_chunk[vtasks[k].draw]; c < first_chunk[vtasks[k].draw + 1]; ++c)
+                    bin_tasks.push_back(c);
+        pool_.parallel_for(bin_tasks.size(),
+                           [&](std::size_t k) { detail::bin_chunk(chunks_[bin_tasks[k]], chunk_scissor_[bin_tasks[k]], bands); });
         for (std::size_t c = 0; c < nchunks; ++c)
             if (chunks_[c].bad_index != SIZE_MAX) {
                 const Mesh& m = *chunks_[c].draw->mesh;
@@ -513,6 +588,13 @@ public:
                         continue;
                     }
                     const detail::VertexArrays& s = kind == detail::record_pool ? ch.pool : draw.vertices;
+                    if (!lit) {
+                        const detail::PackedVertex& pr = s.v[rec.v[rec.flags >> 2]];
+                        const float provoking[3] = {pr.r, pr.g, pr.b};
+                        if (detail::rasterize_tiny(s.v[rec.v[0]], s.v[rec.v[1]], s.v[rec.v[2]], draw.raster, provoking,
+                                                   bt, counts))
+                            continue;
+                    }
                     detail::FastTriangle t;
                     for (int k = 0; k < 3; ++k) {
                         const std::uint32_t j = rec.v[k];

@@ -171,6 +171,92 @@ SCANRAST_LANE_INLINE void shade_lanes(const BandTarget& bt, const LanePlanes& p,
     else rgba.store(bt.colour + at, pass);
 }
 
+// A triangle whose box in this band fits one tile, straight from its
+// packed vertices (counter-clockwise) in 32-bit lanes: the most common
+// case by far in dense meshes, so nothing is set up that one tile does not
+// use. Computes what the general path computes for the same pixels (the
+// same edge values, barycentrics and planes), bit for bit. Returns false,
+// having drawn nothing, when the triangle is not that small (or is lit per
+// pixel): the caller takes the general path.
+template <DepthFunc Func>
+SCANRAST_LANE_INLINE bool rasterize_tiny(const PackedVertex& v0, const PackedVertex& v1, const PackedVertex& v2,
+                                         const RasterState& s, const float provoking[3], const BandTarget& bt,
+                                         ShadeCounts& counts) {
+    if constexpr (tile_height < 2) {
+        return false;
+    } else {
+        using simd::F;
+        using simd::I;
+        using simd::M;
+        const std::int32_t xmin = std::min(v0.x, std::min(v1.x, v2.x)), xmax = std::max(v0.x, std::max(v1.x, v2.x));
+        const std::int32_t ymin = std::min(v0.y, std::min(v1.y, v2.y)), ymax = std::max(v0.y, std::max(v1.y, v2.y));
+        constexpr std::int32_t one = std::int32_t(subpixel_one);
+        // Snapped coordinates within the guard band are below 2^24: no difference overflows.
+        if (xmax - xmin > small_triangle_extent || ymax - ymin > small_triangle_extent) return false;
+        const int x0 = std::max((xmin + one - 1) >> subpixel_bits, bt.clip.x0);
+        const int y0 = std::max((ymin + one - 1) >> subpixel_bits, bt.clip.y0);
+        const int w = std::min((xmax >> subpixel_bits) + 1, bt.clip.x1) - x0;
+        const int h = std::min((ymax >> subpixel_bits) + 1, bt.clip.y1) - y0;
+        if (w > tile_width || h > tile_height) return false;
+        if (w <= 0 || h <= 0) return true;  // no pixel centre of this band
+        // Edge function i, from vertex i + 1 to i + 2 (edge_function), at
+        // the tile's pixels: E = -dy (X - xa) + dx (Y - ya). The tile's first
+        // pixel lies within the vertices' extent (below 2^14) and the tile
+        // at most 3 pixels beyond it, so every product is below 2^29.
+        const PackedVertex* v[3] = {&v0, &v1, &v2};
+        const I lx = I::ramp() & I::set1(tile_width - 1), ly = I::ramp().shr<2>();
+        static_assert(tile_width == 4);
+        const std::int32_t ox = x0 * one, oy = y0 * one;
+        I e[3];
+        M cover = (I::set1(w - 1) >= lx) & (I::set1(h - 1) >= ly);
+        for (int i = 0; i < 3; ++i) {
+            const PackedVertex &a = *v[(i + 1) % 3], &b = *v[(i + 2) % 3];
+            const std::int32_t dx = b.x - a.x, dy = b.y - a.y;
+            e[i] = I::set1(dx * (oy - a.y) - dy * (ox - a.x)) + I::set1(-dy * one) * lx + I::set1(dx * one) * ly;
+            // The fill rule: a pixel centre on the edge is inside only for a left or bottom edge.
+            const bool owns_ties = dy < 0 || (dy == 0 && dx > 0);
+            cover = cover & (e[i] >= I::set1(owns_ties ? 0 : 1));
+        }
+        if (!cover.any()) return true;
+        const std::int64_t area = (std::int64_t(v1.x) - v0.x) * (std::int64_t(v2.y) - v0.y) -
+                                  (std::int64_t(v2.x) - v0.x) * (std::int64_t(v1.y) - v0.y);
+        // The barycentrics and planes as LanePlanes and colour_lanes have them.
+        const F inv_area = F::set1(float(1.0 / double(area)));
+        const F l1 = simd::to_float(e[1]) * inv_area, l2 = simd::to_float(e[2]) * inv_area;
+        const auto plane = [&](float a0, float a1, float a2) {
+            return simd::fmadd(l2, F::set1(a2 - a0), simd::fmadd(l1, F::set1(a1 - a0), F::set1(a0)));
+        };
+        const int row = bt.height - 1 - y0;
+        const std::size_t at = std::size_t(row) * std::size_t(bt.width) + std::size_t(x0);
+        const std::ptrdiff_t up = -std::ptrdiff_t(bt.width);
+        const F z = simd::clamp01(plane(v0.z, v1.z, v2.z));
+        counts.fragments += unsigned(std::popcount(cover.bits()));
+        M pass = cover;
+        if (s.depth_test) {
+            pass = pass & depth_pass<Func>(z, F::load_rows(bt.depth + at, up, cover));
+            if (!pass.any()) return true;
+            if (s.depth_write) z.store_rows(bt.depth + at, up, pass);
+        }
+        counts.passed += unsigned(std::popcount(pass.bits()));
+        F r, g, b;
+        if (s.shading == Shading::flat) {
+            r = F::set1(provoking[0]), g = F::set1(provoking[1]), b = F::set1(provoking[2]);
+        } else if (s.interpolation == Interpolation::perspective) {
+            const float q0 = v0.inv_w, q1 = v1.inv_w, q2 = v2.inv_w;
+            const F inv_q = simd::rcp(plane(q0, q1, q2));
+            r = plane(v0.r * q0, v1.r * q1, v2.r * q2) * inv_q;
+            g = plane(v0.g * q0, v1.g * q1, v2.g * q2) * inv_q;
+            b = plane(v0.b * q0, v1.b * q1, v2.b * q2) * inv_q;
+        } else {
+            r = plane(v0.r, v1.r, v2.r), g = plane(v0.g, v1.g, v2.g), b = plane(v0.b, v1.b, v2.b);
+        }
+        const F k = F::set1(255.0f);
+        simd::pack_rgba8(simd::round_to_int(r * k), simd::round_to_int(g * k), simd::round_to_int(b * k))
+            .store_rows(bt.colour + at, up, pass);
+        return true;
+    }
+}
+
 // The edges and box of a large triangle as for_each_span takes them.
 inline TriangleSetup span_setup(const EdgeFunction (&e)[3], const PixelRect& box) noexcept {
     TriangleSetup ts;
@@ -363,6 +449,22 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
         }
     });
     return counts;
+}
+
+// rasterize_tiny for the state's depth function.
+inline bool rasterize_tiny(const PackedVertex& v0, const PackedVertex& v1, const PackedVertex& v2, const RasterState& s,
+                           const float provoking[3], const BandTarget& bt, ShadeCounts& counts) {
+    switch (s.depth_test ? s.depth_func : DepthFunc::always) {
+        case DepthFunc::never: return rasterize_tiny<DepthFunc::never>(v0, v1, v2, s, provoking, bt, counts);
+        case DepthFunc::less: return rasterize_tiny<DepthFunc::less>(v0, v1, v2, s, provoking, bt, counts);
+        case DepthFunc::equal: return rasterize_tiny<DepthFunc::equal>(v0, v1, v2, s, provoking, bt, counts);
+        case DepthFunc::lequal: return rasterize_tiny<DepthFunc::lequal>(v0, v1, v2, s, provoking, bt, counts);
+        case DepthFunc::greater: return rasterize_tiny<DepthFunc::greater>(v0, v1, v2, s, provoking, bt, counts);
+        case DepthFunc::notequal: return rasterize_tiny<DepthFunc::notequal>(v0, v1, v2, s, provoking, bt, counts);
+        case DepthFunc::gequal: return rasterize_tiny<DepthFunc::gequal>(v0, v1, v2, s, provoking, bt, counts);
+        case DepthFunc::always: break;
+    }
+    return rasterize_tiny<DepthFunc::always>(v0, v1, v2, s, provoking, bt, counts);
 }
 
 inline ShadeCounts rasterize_band(const FastTriangle& t, const RasterState& s, const float provoking[3],
