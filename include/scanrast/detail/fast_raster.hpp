@@ -1,10 +1,12 @@
 #pragma once
 // The fast path's rasterizer: one set-up triangle into the rows of one band.
 // Coverage is the reference's, from the same exact integer edge functions:
-// small triangles test every pixel of their bounding box in int32 lanes
-// (exact: their edge values stay below 2^31); large ones solve each row's
-// span exactly (as row_span) and walk it in lanes, with masks only at the
-// span ends. Attributes come from barycentrics in float lanes.
+// tiny triangles (unlit: most of a dense mesh) test the pixels of up to
+// 2 x 2 tiles of lanes straight from their packed vertices, small ones
+// every pixel of their bounding box row by row in int32 lanes (exact: their
+// edge values stay below 2^31); large ones solve each row's span exactly
+// (as row_span) and walk it in lanes, with masks only at the span ends.
+// Attributes come from barycentrics in float lanes.
 
 #include <algorithm>
 #include <bit>
@@ -133,51 +135,94 @@ SCANRAST_LANE_INLINE simd::F depth_lanes(const LanePlanes& p, simd::F l1, simd::
     return simd::clamp01(simd::fmadd(l2, p.d2[0], simd::fmadd(l1, p.d1[0], p.base[0])));
 }
 
-// A tiny triangle's bounding box in at most 2 x 2 vectors of
-// tile_width x tile_height pixels: lane i is pixel (x0 + i % tile_width,
-// y0 + i / tile_width) of its tile, so each row of a tile is tile_width
-// pixels side by side in memory (moved by load_rows and store_rows). The
-// lanes compute exactly what the row loop computes for the same pixels.
+// A tiny triangle's box is covered by at most 2 x 2 vectors of
+// tile_width x tile_height pixels (rasterize_tiny).
 inline constexpr int tile_width = 4;
 inline constexpr int tile_height = simd::width / tile_width;  // 4 with AVX-512, 2 with AVX2
 
-// Shades the lanes whose first pixel is x of row `row` (memory row), given
-// coverage `cover` and barycentrics l1, l2: one row of pixels side by side,
-// or (Tile) a tile, its rows of lanes going up the window (back in memory).
-template <DepthFunc Func, bool Tile = false>
+// Shades the lanes whose first pixel is x of row `row` (memory row), side
+// by side, given coverage `cover` and barycentrics l1, l2.
+template <DepthFunc Func>
 SCANRAST_LANE_INLINE void shade_lanes(const BandTarget& bt, const LanePlanes& p, const RasterState& s, int x, int row,
                                       simd::M cover, simd::F l1, simd::F l2, ShadeCounts& counts) {
     using simd::F;
     using simd::M;
     const std::size_t at = std::size_t(row) * std::size_t(bt.width) + std::size_t(x);
-    const std::ptrdiff_t up = -std::ptrdiff_t(bt.width);
     const F z = depth_lanes(p, l1, l2);
     counts.fragments += unsigned(std::popcount(cover.bits()));
     M pass = cover;
     if (s.depth_test) {
-        F stored;
-        if constexpr (Tile) stored = F::load_rows(bt.depth + at, up, cover);
-        else stored = F::load(bt.depth + at, cover);
-        pass = pass & depth_pass<Func>(z, stored);
+        pass = pass & depth_pass<Func>(z, F::load(bt.depth + at, cover));
         if (!pass.any()) return;
-        if (s.depth_write) {
-            if constexpr (Tile) z.store_rows(bt.depth + at, up, pass);
-            else z.store(bt.depth + at, pass);
-        }
+        if (s.depth_write) z.store(bt.depth + at, pass);
     }
     counts.passed += unsigned(std::popcount(pass.bits()));
-    const simd::I rgba = colour_lanes(p, l1, l2);
-    if constexpr (Tile) rgba.store_rows(bt.colour + at, up, pass);
-    else rgba.store(bt.colour + at, pass);
+    colour_lanes(p, l1, l2).store(bt.colour + at, pass);
 }
 
-// A triangle whose box in this band fits one tile, straight from its
-// packed vertices (counter-clockwise) in 32-bit lanes: the most common
-// case by far in dense meshes, so nothing is set up that one tile does not
-// use. Computes what the general path computes for the same pixels (the
-// same edge values, barycentrics and planes), bit for bit. Returns false,
-// having drawn nothing, when the triangle is not that small (or is lit per
-// pixel): the caller takes the general path.
+// a0 + l1 (a1 - a0) + l2 (a2 - a0): an attribute at barycentrics l1, l2.
+SCANRAST_LANE_INLINE simd::F plane_lanes(simd::F l1, simd::F l2, float a0, float a1, float a2) {
+    return simd::fmadd(l2, simd::F::set1(a2 - a0), simd::fmadd(l1, simd::F::set1(a1 - a0), simd::F::set1(a0)));
+}
+
+// One tile of rasterize_tiny: pixels x.. x + tile_width - 1 of rows y..
+// y + tile_height - 1 (w, h of them in the box), edge values e.
+template <DepthFunc Func>
+SCANRAST_LANE_INLINE void tiny_tile(const PackedVertex& v0, const PackedVertex& v1, const PackedVertex& v2,
+                                    const RasterState& s, const float provoking[3], const BandTarget& bt, int x, int y,
+                                    int w, int h, const simd::I (&e)[3], const simd::I (&threshold)[3],
+                                    ShadeCounts& counts) {
+    using simd::F;
+    using simd::I;
+    using simd::M;
+    const I lx = I::ramp() & I::set1(tile_width - 1), ly = I::ramp().shr<2>();
+    const M cover = (I::set1(w - 1) >= lx) & (I::set1(h - 1) >= ly) & (e[0] >= threshold[0]) &
+                    (e[1] >= threshold[1]) & (e[2] >= threshold[2]);
+    if (!cover.any()) return;
+    // The barycentrics and planes as LanePlanes and colour_lanes have them.
+    const std::int64_t area = (std::int64_t(v1.x) - v0.x) * (std::int64_t(v2.y) - v0.y) -
+                              (std::int64_t(v2.x) - v0.x) * (std::int64_t(v1.y) - v0.y);
+    const F inv_area = F::set1(float(1.0 / double(area)));
+    const F l1 = simd::to_float(e[1]) * inv_area, l2 = simd::to_float(e[2]) * inv_area;
+    const std::size_t at = std::size_t(bt.height - 1 - y) * std::size_t(bt.width) + std::size_t(x);
+    const std::ptrdiff_t up = -std::ptrdiff_t(bt.width);
+    const F z = simd::clamp01(plane_lanes(l1, l2, v0.z, v1.z, v2.z));
+    counts.fragments += unsigned(std::popcount(cover.bits()));
+    M pass = cover;
+    if (s.depth_test) {
+        pass = pass & depth_pass<Func>(z, F::load_rows(bt.depth + at, up, cover));
+        if (!pass.any()) return;
+        if (s.depth_write) z.store_rows(bt.depth + at, up, pass);
+    }
+    counts.passed += unsigned(std::popcount(pass.bits()));
+    F r, g, b;
+    if (s.shading == Shading::flat) {
+        r = F::set1(provoking[0]), g = F::set1(provoking[1]), b = F::set1(provoking[2]);
+    } else if (s.interpolation == Interpolation::perspective) {
+        const float q0 = v0.inv_w, q1 = v1.inv_w, q2 = v2.inv_w;
+        const F inv_q = simd::rcp(plane_lanes(l1, l2, q0, q1, q2));
+        r = plane_lanes(l1, l2, v0.r * q0, v1.r * q1, v2.r * q2) * inv_q;
+        g = plane_lanes(l1, l2, v0.g * q0, v1.g * q1, v2.g * q2) * inv_q;
+        b = plane_lanes(l1, l2, v0.b * q0, v1.b * q1, v2.b * q2) * inv_q;
+    } else {
+        r = plane_lanes(l1, l2, v0.r, v1.r, v2.r);
+        g = plane_lanes(l1, l2, v0.g, v1.g, v2.g);
+        b = plane_lanes(l1, l2, v0.b, v1.b, v2.b);
+    }
+    const F k = F::set1(255.0f);
+    simd::pack_rgba8(simd::round_to_int(r * k), simd::round_to_int(g * k), simd::round_to_int(b * k))
+        .store_rows(bt.colour + at, up, pass);
+}
+
+// A tiny triangle, its box in this band at most 2 x 2 tiles, straight from
+// its packed vertices (counter-clockwise) in 32-bit lanes: the most common
+// case by far in dense meshes, so nothing is set up that a few tiles do not
+// use. Lane i of a tile is pixel (x + i % tile_width, y + i / tile_width),
+// each row of the tile tile_width pixels side by side in memory (moved by
+// load_rows and store_rows). Computes what the general path computes for
+// the same pixels (the same edge values, barycentrics and planes), bit for
+// bit. Returns false, having drawn nothing, when the triangle is larger:
+// the caller takes the general path.
 template <DepthFunc Func>
 SCANRAST_LANE_INLINE bool rasterize_tiny(const PackedVertex& v0, const PackedVertex& v1, const PackedVertex& v2,
                                          const RasterState& s, const float provoking[3], const BandTarget& bt,
@@ -185,9 +230,7 @@ SCANRAST_LANE_INLINE bool rasterize_tiny(const PackedVertex& v0, const PackedVer
     if constexpr (tile_height < 2) {
         return false;
     } else {
-        using simd::F;
         using simd::I;
-        using simd::M;
         const std::int32_t xmin = std::min(v0.x, std::min(v1.x, v2.x)), xmax = std::max(v0.x, std::max(v1.x, v2.x));
         const std::int32_t ymin = std::min(v0.y, std::min(v1.y, v2.y)), ymax = std::max(v0.y, std::max(v1.y, v2.y));
         constexpr std::int32_t one = std::int32_t(subpixel_one);
@@ -197,62 +240,39 @@ SCANRAST_LANE_INLINE bool rasterize_tiny(const PackedVertex& v0, const PackedVer
         const int y0 = std::max((ymin + one - 1) >> subpixel_bits, bt.clip.y0);
         const int w = std::min((xmax >> subpixel_bits) + 1, bt.clip.x1) - x0;
         const int h = std::min((ymax >> subpixel_bits) + 1, bt.clip.y1) - y0;
-        if (w > tile_width || h > tile_height) return false;
+        if (w > 2 * tile_width || h > 2 * tile_height) return false;
         if (w <= 0 || h <= 0) return true;  // no pixel centre of this band
         // Edge function i, from vertex i + 1 to i + 2 (edge_function), at
-        // the tile's pixels: E = -dy (X - xa) + dx (Y - ya). The tile's first
-        // pixel lies within the vertices' extent (below 2^14) and the tile
-        // at most 3 pixels beyond it, so every product is below 2^29.
+        // the first tile's pixels: E = -dy (X - xa) + dx (Y - ya), stepping
+        // by -256 dy per pixel in x and 256 dx per pixel in y. The box's
+        // first pixel lies within the vertices' extent (at most 64 pixels)
+        // and the tiles at most 7 pixels beyond it, so every product is
+        // below 2^29.
         const PackedVertex* v[3] = {&v0, &v1, &v2};
-        const I lx = I::ramp() & I::set1(tile_width - 1), ly = I::ramp().shr<2>();
         static_assert(tile_width == 4);
+        const I lx = I::ramp() & I::set1(tile_width - 1), ly = I::ramp().shr<2>();
         const std::int32_t ox = x0 * one, oy = y0 * one;
-        I e[3];
-        M cover = (I::set1(w - 1) >= lx) & (I::set1(h - 1) >= ly);
+        I e[3], threshold[3];
+        std::int32_t step_x[3], step_y[3];
         for (int i = 0; i < 3; ++i) {
             const PackedVertex &a = *v[(i + 1) % 3], &b = *v[(i + 2) % 3];
             const std::int32_t dx = b.x - a.x, dy = b.y - a.y;
-            e[i] = I::set1(dx * (oy - a.y) - dy * (ox - a.x)) + I::set1(-dy * one) * lx + I::set1(dx * one) * ly;
+            step_x[i] = -dy * one, step_y[i] = dx * one;
+            e[i] = I::set1(dx * (oy - a.y) - dy * (ox - a.x)) + I::set1(step_x[i]) * lx + I::set1(step_y[i]) * ly;
             // The fill rule: a pixel centre on the edge is inside only for a left or bottom edge.
             const bool owns_ties = dy < 0 || (dy == 0 && dx > 0);
-            cover = cover & (e[i] >= I::set1(owns_ties ? 0 : 1));
+            threshold[i] = I::set1(owns_ties ? 0 : 1);
         }
-        if (!cover.any()) return true;
-        const std::int64_t area = (std::int64_t(v1.x) - v0.x) * (std::int64_t(v2.y) - v0.y) -
-                                  (std::int64_t(v2.x) - v0.x) * (std::int64_t(v1.y) - v0.y);
-        // The barycentrics and planes as LanePlanes and colour_lanes have them.
-        const F inv_area = F::set1(float(1.0 / double(area)));
-        const F l1 = simd::to_float(e[1]) * inv_area, l2 = simd::to_float(e[2]) * inv_area;
-        const auto plane = [&](float a0, float a1, float a2) {
-            return simd::fmadd(l2, F::set1(a2 - a0), simd::fmadd(l1, F::set1(a1 - a0), F::set1(a0)));
-        };
-        const int row = bt.height - 1 - y0;
-        const std::size_t at = std::size_t(row) * std::size_t(bt.width) + std::size_t(x0);
-        const std::ptrdiff_t up = -std::ptrdiff_t(bt.width);
-        const F z = simd::clamp01(plane(v0.z, v1.z, v2.z));
-        counts.fragments += unsigned(std::popcount(cover.bits()));
-        M pass = cover;
-        if (s.depth_test) {
-            pass = pass & depth_pass<Func>(z, F::load_rows(bt.depth + at, up, cover));
-            if (!pass.any()) return true;
-            if (s.depth_write) z.store_rows(bt.depth + at, up, pass);
+        if (w <= tile_width && h <= tile_height) {  // one tile: most tiny triangles
+            tiny_tile<Func>(v0, v1, v2, s, provoking, bt, x0, y0, w, h, e, threshold, counts);
+            return true;
         }
-        counts.passed += unsigned(std::popcount(pass.bits()));
-        F r, g, b;
-        if (s.shading == Shading::flat) {
-            r = F::set1(provoking[0]), g = F::set1(provoking[1]), b = F::set1(provoking[2]);
-        } else if (s.interpolation == Interpolation::perspective) {
-            const float q0 = v0.inv_w, q1 = v1.inv_w, q2 = v2.inv_w;
-            const F inv_q = simd::rcp(plane(q0, q1, q2));
-            r = plane(v0.r * q0, v1.r * q1, v2.r * q2) * inv_q;
-            g = plane(v0.g * q0, v1.g * q1, v2.g * q2) * inv_q;
-            b = plane(v0.b * q0, v1.b * q1, v2.b * q2) * inv_q;
-        } else {
-            r = plane(v0.r, v1.r, v2.r), g = plane(v0.g, v1.g, v2.g), b = plane(v0.b, v1.b, v2.b);
-        }
-        const F k = F::set1(255.0f);
-        simd::pack_rgba8(simd::round_to_int(r * k), simd::round_to_int(g * k), simd::round_to_int(b * k))
-            .store_rows(bt.colour + at, up, pass);
+        for (int ty = 0; ty < h; ty += tile_height)
+            for (int tx = 0; tx < w; tx += tile_width) {
+                I te[3];
+                for (int i = 0; i < 3; ++i) te[i] = e[i] + I::set1(step_x[i] * tx + step_y[i] * ty);
+                tiny_tile<Func>(v0, v1, v2, s, provoking, bt, x0 + tx, y0 + ty, w - tx, h - ty, te, threshold, counts);
+            }
         return true;
     }
 }
@@ -358,44 +378,6 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
             step_x[i] = std::int32_t(e[i].a);
             step_y[i] = std::int32_t(e[i].b);
             row0[i] = std::int32_t(e[i](box.x0, box.y0) + e[i].bias);
-        }
-        if constexpr (tile_height >= 2) {
-            const int w = box.x1 - box.x0, h = box.y1 - box.y0;
-            if (w <= 2 * tile_width && h <= 2 * tile_height) {
-                // Up to 2 x 2 tiles: the covered ones are found first, then
-                // the planes set up (if any is) and the tiles shaded.
-                const I lx = I::ramp() & I::set1(tile_width - 1), ly = I::ramp().shr<2>();
-                static_assert(tile_width == 4);
-                const auto edge = [&](int i) {
-                    return I::set1(row0[i]) + I::set1(step_x[i]) * lx + I::set1(step_y[i]) * ly;
-                };
-                const I b0 = edge(0), b1 = edge(1), b2 = edge(2), zero = I::set1(0);
-                M covers[4];
-                I tile_e1[4], tile_e2[4];
-                PixelRect tiles[4];
-                int n = 0;
-                for (int ty = 0; ty < h; ty += tile_height)
-                    for (int tx = 0; tx < w; tx += tile_width) {
-                        const auto offset = [&](int i) { return I::set1(step_x[i] * tx + step_y[i] * ty); };
-                        const I e0 = b0 + offset(0), e1 = b1 + offset(1), e2 = b2 + offset(2);
-                        const M cover = (e0 >= zero) & (e1 >= zero) & (e2 >= zero) & (I::set1(w - 1 - tx) >= lx) &
-                                        (I::set1(h - 1 - ty) >= ly);
-                        if (!cover.any()) continue;
-                        covers[n] = cover, tile_e1[n] = e1, tile_e2[n] = e2;
-                        tiles[n] = {box.x0 + tx, box.y0 + ty, box.x0 + tx + tile_width, box.y0 + ty + tile_height};
-                        ++n;
-                    }
-                if (n == 0) return counts;
-                const LanePlanes planes(t, s, provoking, lit);
-                const F inv_area = F::set1(float(1.0 / double(area)));
-                for (int k = 0; k < n; ++k) {
-                    const F l1 = simd::to_float(tile_e1[k] - I::set1(std::int32_t(e[1].bias))) * inv_area;
-                    const F l2 = simd::to_float(tile_e2[k] - I::set1(std::int32_t(e[2].bias))) * inv_area;
-                    shade_lanes<Func, true>(bt, planes, s, tiles[k].x0, bt.height - 1 - tiles[k].y0, covers[k], l1, l2,
-                                            counts);
-                }
-                return counts;
-            }
         }
         // Row by row from the box's lower left: the edge values step by a
         // per lane and b per row; a vector is covered where no edge value is

@@ -63,8 +63,9 @@ namespace scanrast::detail::simd {
 inline constexpr int width = SCANRAST_SIMD_WIDTH;
 inline constexpr int double_width = width > 1 ? width / 2 : 1;
 
-// The row moves below are a few instructions each, but long enough that
-// GCC would call them, passing the lanes through memory.
+// The row moves and the short helpers of the inner loops (rcp, clamp01,
+// pack_rgba8, ...) are a few instructions each, but long enough that GCC
+// would call them, passing the lanes through memory.
 #if defined(__GNUC__)
 #define SCANRAST_ROWS_INLINE [[gnu::always_inline]] inline
 #else
@@ -75,7 +76,7 @@ inline constexpr int double_width = width > 1 ? width / 2 : 1;
 // when the row has a lane in `mask`, else p, so that a row beyond the
 // buffer (every lane of it masked) makes no pointer outside it.
 template <class T>
-inline T* row_address(T* p, std::ptrdiff_t stride, std::uint32_t mask, int row) {
+SCANRAST_ROWS_INLINE T* row_address(T* p, std::ptrdiff_t stride, std::uint32_t mask, int row) {
     return (mask >> (4 * row) & 15u) != 0 ? p + row * stride : p;
 }
 
@@ -183,7 +184,7 @@ inline I as_int(F a) { return {_mm512_castps_si512(a.v)}; }
 inline F as_float(I a) { return {_mm512_castsi512_ps(a.v)}; }
 // RGBA8 pixels (r | g << 8 | b << 16 | 255 << 24) from int lanes, each
 // channel saturated to [0, 255].
-inline I pack_rgba8(I r, I g, I b) {
+SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
 #if defined(__AVX512BW__)
     // Within each 128-bit lane: bytes r0-3 b0-3 g0-3 a0-3, then reordered by pixel.
     const __m512i rb = _mm512_packs_epi32(r.v, b.v), ga = _mm512_packs_epi32(g.v, _mm512_set1_epi32(255));
@@ -347,7 +348,7 @@ inline I truncate_to_int(F a) { return {_mm256_cvttps_epi32(a.v)}; }
 inline F to_float(I a) { return {_mm256_cvtepi32_ps(a.v)}; }
 inline I as_int(F a) { return {_mm256_castps_si256(a.v)}; }
 inline F as_float(I a) { return {_mm256_castsi256_ps(a.v)}; }
-inline I pack_rgba8(I r, I g, I b) {
+SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
     // Within each 128-bit lane: bytes r0-3 b0-3 g0-3 a0-3, then reordered by pixel.
     const __m256i rb = _mm256_packs_epi32(r.v, b.v), ga = _mm256_packs_epi32(g.v, _mm256_set1_epi32(255));
     const __m256i order = _mm256_setr_epi8(0, 8, 4, 12, 1, 9, 5, 13, 2, 10, 6, 14, 3, 11, 7, 15, 0, 8, 4, 12, 1, 9,
@@ -496,7 +497,7 @@ inline I max(I a, I b) {
 }
 inline I truncate_to_int(F a) { return {_mm_cvttps_epi32(a.v)}; }
 inline F to_float(I a) { return {_mm_cvtepi32_ps(a.v)}; }
-inline I pack_rgba8(I r, I g, I b) {
+SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
     // Bytes r0-3 b0-3 g0-3 a0-3 (saturating packs), then interleaved by
     // pixel with two unpacks (SSE2 has no byte shuffle).
     const __m128i x = _mm_packus_epi16(_mm_packs_epi32(r.v, b.v), _mm_packs_epi32(g.v, _mm_set1_epi32(255)));
@@ -621,7 +622,7 @@ inline F as_float(I a) {
     std::memcpy(&f, &a.v, 4);
     return {f};
 }
-inline I pack_rgba8(I r, I g, I b) {
+SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
     const auto sat = [](std::int32_t c) { return std::uint32_t(c < 0 ? 0 : c > 255 ? 255 : c); };
     return {std::int32_t(sat(r.v) | sat(g.v) << 8 | sat(b.v) << 16 | 0xff000000u)};
 }
@@ -672,16 +673,16 @@ inline void load_int3(const std::int32_t* p, I& a, I& b, I& c) {
 #endif
 }
 
-inline F clamp01(F a) { return min(max(a, F::set1(0.0f)), F::set1(1.0f)); }
+SCANRAST_ROWS_INLINE F clamp01(F a) { return min(max(a, F::set1(0.0f)), F::set1(1.0f)); }
 
 // 1/a and 1/sqrt(a) to about 1e-7 (one Newton step on the hardware
 // estimate), for normalising vectors and dividing colours, where that is
 // ample; positions are divided exactly.
-inline F rcp(F a) {
+SCANRAST_ROWS_INLINE F rcp(F a) {
     const F r = rcp_estimate(a);
     return r * (F::set1(2.0f) - a * r);
 }
-inline F rsqrt(F a) {
+SCANRAST_ROWS_INLINE F rsqrt(F a) {
     const F r = rsqrt_estimate(a);
     return F::set1(0.5f) * r * (F::set1(3.0f) - a * r * r);
 }
