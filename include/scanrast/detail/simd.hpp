@@ -72,12 +72,14 @@ inline constexpr int double_width = width > 1 ? width / 2 : 1;
 #define SCANRAST_ROWS_INLINE inline
 #endif
 
-// Row `row` of lanes in rows of 4 (load_rows, store_rows): p + row * stride
-// when the row has a lane in `mask`, else p, so that a row beyond the
-// buffer (every lane of it masked) makes no pointer outside it.
+// Row `row` of lanes in rows of 4 (load_rows, store_rows): the address
+// p + row * stride, worked out on integers. A row beyond the buffer has
+// every lane masked: its masked move touches no memory (masked lanes do
+// not fault), and no pointer arithmetic leaves the buffer.
 template <class T>
-SCANRAST_ROWS_INLINE T* row_address(T* p, std::ptrdiff_t stride, std::uint32_t mask, int row) {
-    return (mask >> (4 * row) & 15u) != 0 ? p + row * stride : p;
+SCANRAST_ROWS_INLINE T* row_address(T* p, std::ptrdiff_t stride, int row) {
+    return reinterpret_cast<T*>(reinterpret_cast<std::uintptr_t>(p) +
+                                std::uintptr_t(row * stride * std::ptrdiff_t(sizeof(T))));
 }
 
 #if SCANRAST_SIMD_WIDTH == 16
@@ -104,15 +106,15 @@ struct F {
 #if defined(__AVX512VL__)
     SCANRAST_ROWS_INLINE static F load_rows(const float* p, std::ptrdiff_t stride, M m) {
         __m512 r = _mm512_castps128_ps512(_mm_maskz_loadu_ps(__mmask8(m.m & 15u), p));
-        r = _mm512_insertf32x4(r, _mm_maskz_loadu_ps(__mmask8(m.m >> 4 & 15u), row_address(p, stride, m.m, 1)), 1);
-        r = _mm512_insertf32x4(r, _mm_maskz_loadu_ps(__mmask8(m.m >> 8 & 15u), row_address(p, stride, m.m, 2)), 2);
-        return {_mm512_insertf32x4(r, _mm_maskz_loadu_ps(__mmask8(m.m >> 12), row_address(p, stride, m.m, 3)), 3)};
+        r = _mm512_insertf32x4(r, _mm_maskz_loadu_ps(__mmask8(m.m >> 4 & 15u), row_address(p, stride, 1)), 1);
+        r = _mm512_insertf32x4(r, _mm_maskz_loadu_ps(__mmask8(m.m >> 8 & 15u), row_address(p, stride, 2)), 2);
+        return {_mm512_insertf32x4(r, _mm_maskz_loadu_ps(__mmask8(m.m >> 12), row_address(p, stride, 3)), 3)};
     }
     SCANRAST_ROWS_INLINE void store_rows(float* p, std::ptrdiff_t stride, M m) const {
         _mm_mask_storeu_ps(p, __mmask8(m.m & 15u), _mm512_castps512_ps128(v));
-        _mm_mask_storeu_ps(row_address(p, stride, m.m, 1), __mmask8(m.m >> 4 & 15u), _mm512_extractf32x4_ps(v, 1));
-        _mm_mask_storeu_ps(row_address(p, stride, m.m, 2), __mmask8(m.m >> 8 & 15u), _mm512_extractf32x4_ps(v, 2));
-        _mm_mask_storeu_ps(row_address(p, stride, m.m, 3), __mmask8(m.m >> 12), _mm512_extractf32x4_ps(v, 3));
+        _mm_mask_storeu_ps(row_address(p, stride, 1), __mmask8(m.m >> 4 & 15u), _mm512_extractf32x4_ps(v, 1));
+        _mm_mask_storeu_ps(row_address(p, stride, 2), __mmask8(m.m >> 8 & 15u), _mm512_extractf32x4_ps(v, 2));
+        _mm_mask_storeu_ps(row_address(p, stride, 3), __mmask8(m.m >> 12), _mm512_extractf32x4_ps(v, 3));
     }
 #else  // AVX-512F alone has no 128-bit masked moves: a masked gather and scatter
     static __m512i row_offsets(std::ptrdiff_t stride) {
@@ -156,9 +158,9 @@ struct I {
     SCANRAST_ROWS_INLINE void store_rows(std::uint32_t* p, std::ptrdiff_t stride, M m) const {  // as F::store_rows
 #if defined(__AVX512VL__)
         _mm_mask_storeu_epi32(p, __mmask8(m.m & 15u), _mm512_castsi512_si128(v));
-        _mm_mask_storeu_epi32(row_address(p, stride, m.m, 1), __mmask8(m.m >> 4 & 15u), _mm512_extracti32x4_epi32(v, 1));
-        _mm_mask_storeu_epi32(row_address(p, stride, m.m, 2), __mmask8(m.m >> 8 & 15u), _mm512_extracti32x4_epi32(v, 2));
-        _mm_mask_storeu_epi32(row_address(p, stride, m.m, 3), __mmask8(m.m >> 12), _mm512_extracti32x4_epi32(v, 3));
+        _mm_mask_storeu_epi32(row_address(p, stride, 1), __mmask8(m.m >> 4 & 15u), _mm512_extracti32x4_epi32(v, 1));
+        _mm_mask_storeu_epi32(row_address(p, stride, 2), __mmask8(m.m >> 8 & 15u), _mm512_extracti32x4_epi32(v, 2));
+        _mm_mask_storeu_epi32(row_address(p, stride, 3), __mmask8(m.m >> 12), _mm512_extracti32x4_epi32(v, 3));
 #else
         _mm512_mask_i32scatter_epi32(p, m.m, F::row_offsets(stride), v, 4);
 #endif
@@ -291,11 +293,11 @@ struct F {
     // Lanes in rows of 4: lane i is p[(i / 4) * stride + i % 4] (see row_address).
     SCANRAST_ROWS_INLINE static F load_rows(const float* p, std::ptrdiff_t stride, M m) {
         const __m128 lo = _mm_maskload_ps(p, m.low());
-        return {_mm256_insertf128_ps(_mm256_castps128_ps256(lo), _mm_maskload_ps(row_address(p, stride, m.bits(), 1), m.high()), 1)};
+        return {_mm256_insertf128_ps(_mm256_castps128_ps256(lo), _mm_maskload_ps(row_address(p, stride, 1), m.high()), 1)};
     }
     SCANRAST_ROWS_INLINE void store_rows(float* p, std::ptrdiff_t stride, M m) const {
         _mm_maskstore_ps(p, m.low(), _mm256_castps256_ps128(v));
-        _mm_maskstore_ps(row_address(p, stride, m.bits(), 1), m.high(), _mm256_extractf128_ps(v, 1));
+        _mm_maskstore_ps(row_address(p, stride, 1), m.high(), _mm256_extractf128_ps(v, 1));
     }
     static F ramp() { return {_mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7)}; }
     friend F operator+(F a, F b) { return {_mm256_add_ps(a.v, b.v)}; }
@@ -326,7 +328,7 @@ struct I {
     void store(std::uint32_t* p, M m) const { _mm256_maskstore_epi32(reinterpret_cast<int*>(p), m.as_int(), v); }
     SCANRAST_ROWS_INLINE void store_rows(std::uint32_t* p, std::ptrdiff_t stride, M m) const {  // as F::store_rows
         _mm_maskstore_epi32(reinterpret_cast<int*>(p), m.low(), _mm256_castsi256_si128(v));
-        _mm_maskstore_epi32(reinterpret_cast<int*>(row_address(p, stride, m.bits(), 1)), m.high(), _mm256_extracti128_si256(v, 1));
+        _mm_maskstore_epi32(reinterpret_cast<int*>(row_address(p, stride, 1)), m.high(), _mm256_extracti128_si256(v, 1));
     }
     static I ramp() { return {_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)}; }
     static I gather(const std::int32_t* base, I index) { return {_mm256_i32gather_epi32(base, index.v, 4)}; }
