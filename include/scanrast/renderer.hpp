@@ -333,8 +333,8 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
             const I ka = ia.shl<3>(), kb = ib.shl<3>(), kc = ic.shl<3>();
             alignas(64) std::int32_t x[3][N], y[3][N], vi[3][N], box[4][N];
             ia.store(vi[0]), ib.store(vi[1]), ic.store(vi[2]);
-            const I xa = I::gather(words, ka), xb = I::gather(words, kb), xc = I::gather(words, kc);
-            const I ya = I::gather(words + 1, ka), yb = I::gather(words + 1, kb), yc = I::gather(words + 1, kc);
+            I xa, xb, xc, ya, yb, yc;
+            simd::gather_pair(words, ka, xa, ya), simd::gather_pair(words, kb, xb, yb), simd::gather_pair(words, kc, xc, yc);
             xa.store(x[0]), xb.store(x[1]), xc.store(x[2]);
             ya.store(y[0]), yb.store(y[1]), yc.store(y[2]);
             // The outcodes only when some vertex of the draw has one.

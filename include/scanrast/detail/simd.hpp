@@ -661,6 +661,23 @@ inline void load_vec3(const float* p, F& x, F& y, F& z) {
 }
 #endif
 
+// Lanes base[index[i]] and base[index[i] + 1], two neighbouring words of
+// each record: with AVX-512 two gathers of 8 word pairs (half the elements
+// of two word gathers, which cost per element) and a deinterleave.
+inline void gather_pair(const std::int32_t* base, I index, I& first, I& second) {
+#if SCANRAST_SIMD_WIDTH == 16
+    const __m512i lo = _mm512_i32gather_epi64(_mm512_castsi512_si256(index.v), base, 4);
+    const __m512i hi = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(index.v, 1), base, 4);
+    const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+    const __m512i odd = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
+    first = {_mm512_permutex2var_epi32(lo, even, hi)};
+    second = {_mm512_permutex2var_epi32(lo, odd, hi)};
+#else
+    first = I::gather(base, index);
+    second = I::gather(base + 1, index);
+#endif
+}
+
 // Lanes a, b, c of `width` consecutive records of three int32 (index triples).
 inline void load_int3(const std::int32_t* p, I& a, I& b, I& c) {
 #if SCANRAST_SIMD_WIDTH == 16
