@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
-#include <optional>
 
 #include "../framebuffer.hpp"
 #include "../raster.hpp"
@@ -381,16 +380,15 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
         }
         // Row by row from the box's lower left: the edge values step by a
         // per lane and b per row; a vector is covered where no edge value is
-        // negative (the sign bit of their or). The planes are set up at the
-        // first covered vector (many tiny triangles cover none).
+        // negative (the sign bit of their or).
         const I zero = I::set1(0);
         I lane_x[3], vector_x[3];
         for (int i = 0; i < 3; ++i) {
             lane_x[i] = I::ramp() * I::set1(step_x[i]);
             vector_x[i] = I::set1(step_x[i] * N);
         }
-        std::optional<LanePlanes> planes;
-        F inv_area = F::set1(0.0f);
+        const LanePlanes planes(t, s, provoking, lit);
+        const F inv_area = F::set1(float(1.0 / double(area)));
         for (int py = box.y0; py < box.y1; ++py) {
             const std::int32_t dy = py - box.y0;
             I e0 = I::set1(row0[0] + step_y[0] * dy) + lane_x[0];
@@ -399,14 +397,10 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
             for (int x = box.x0; x < box.x1; x += N, e0 = e0 + vector_x[0], e1 = e1 + vector_x[1], e2 = e2 + vector_x[2]) {
                 const M cover = ((e0 | e1 | e2) >= zero) & M::first(box.x1 - x);
                 if (!cover.any()) continue;
-                if (!planes) {
-                    planes.emplace(t, s, provoking, lit);
-                    inv_area = F::set1(float(1.0 / double(area)));
-                }
                 // Undo the bias for the barycentrics: E = (E + bias) - bias.
                 const F l1 = simd::to_float(e1 - I::set1(std::int32_t(e[1].bias))) * inv_area;
                 const F l2 = simd::to_float(e2 - I::set1(std::int32_t(e[2].bias))) * inv_area;
-                shade_lanes<Func>(bt, *planes, s, x, bt.height - 1 - py, cover, l1, l2, counts);
+                shade_lanes<Func>(bt, planes, s, x, bt.height - 1 - py, cover, l1, l2, counts);
             }
         }
         return counts;
