@@ -100,7 +100,8 @@ inline void push_vertex(VertexArrays& a, std::int64_t x, std::int64_t y, float z
 inline void add_record(TriChunk& c, const TriRecord& rec, const PixelRect& box, int bands) {
     const auto r = std::uint32_t(c.records.size());
     c.records.push_back(rec);
-    const int b0 = box.y0 / band_rows, b1 = std::min(bands - 1, (box.y1 - 1) / band_rows);
+    // The box lies in the framebuffer: its rows are not negative.
+    const int b0 = int(unsigned(box.y0) / band_rows), b1 = std::min(bands - 1, int(unsigned(box.y1 - 1) / band_rows));
     for (int b = b0; b <= b1; ++b) c.bins[std::size_t(b)].push_back(r);
 }
 
@@ -314,10 +315,11 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
     };
     std::size_t t = c.begin;
     // Groups of simd::width triangles: indices, the vertices' x, y and
-    // outcodes gathered, the facing test in double lanes (exact: snapped
-    // coordinates within the guard band are below 2^24 in magnitude, so the
-    // products are below 2^50). Culled and degenerate triangles stop there;
-    // the rest are binned in order, those with an outcode one by one.
+    // outcodes gathered, the facing test exact in int32 lanes (small
+    // triangles) or double lanes (snapped coordinates within the guard band
+    // are below 2^24 in magnitude, so the products are below 2^50). Culled
+    // and degenerate triangles stop there, and tiny ones that cover no pixel
+    // centre; the rest are binned in order, those with an outcode one by one.
     constexpr int N = simd::width, DW = simd::double_width;
     if (N >= 4 && vertex_count <= (std::size_t(1) << 28)) {  // index x 8 fits int32
         using simd::I;
@@ -342,13 +344,25 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
                                            : I::gather(words + 7, ka) | I::gather(words + 7, kb) | I::gather(words + 7, kc);
             const std::uint32_t special = (code >= I::set1(1)).bits();
             std::uint32_t pos = 0, neg = 0;
-            for (int h = 0; h < N; h += DW) {
-                using simd::D;
-                const D x0 = D::load_int(x[0] + h), y0 = D::load_int(y[0] + h);
-                const D area = (D::load_int(x[1] + h) - x0) * (D::load_int(y[2] + h) - y0) -
-                               (D::load_int(x[2] + h) - x0) * (D::load_int(y[1] + h) - y0);
-                pos |= (area > D::set1(0.0)) << h;
-                neg |= (area < D::set1(0.0)) << h;
+            // In 32-bit lanes when every difference is below 2^15 (the products
+            // are then below 2^30), else in double lanes.
+            const I dx1 = xb - xa, dy1 = yb - ya, dx2 = xc - xa, dy2 = yc - ya;
+            const I lim = I::set1(32767), neg_lim = I::set1(-32767);
+            const simd::M small = (dx1 >= neg_lim) & (lim >= dx1) & (dy1 >= neg_lim) & (lim >= dy1) &
+                                  (dx2 >= neg_lim) & (lim >= dx2) & (dy2 >= neg_lim) & (lim >= dy2);
+            if (small.all()) {
+                const I area = dx1 * dy2 - dx2 * dy1;
+                pos = (area >= I::set1(1)).bits();
+                neg = (I::set1(-1) >= area).bits();
+            } else {
+                for (int h = 0; h < N; h += DW) {
+                    using simd::D;
+                    const D x0 = D::load_int(x[0] + h), y0 = D::load_int(y[0] + h);
+                    const D area = (D::load_int(x[1] + h) - x0) * (D::load_int(y[2] + h) - y0) -
+                                   (D::load_int(x[2] + h) - x0) * (D::load_int(y[1] + h) - y0);
+                    pos |= (area > D::set1(0.0)) << h;
+                    neg |= (area < D::set1(0.0)) << h;
+                }
             }
             const std::uint32_t lanes = N >= 32 ? ~0u : (1u << N) - 1u, plain = lanes & ~special;
             const std::uint32_t nonzero = (pos | neg) & plain;
