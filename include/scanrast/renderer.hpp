@@ -31,6 +31,7 @@
 #include <glm/glm.hpp>
 
 #include "clip.hpp"
+#include "detail/fast_group.hpp"
 #include "detail/fast_raster.hpp"
 #include "detail/fast_vertex.hpp"
 #include "detail/numeric.hpp"
@@ -73,9 +74,10 @@ struct FastDraw {
 // takes its colour from.
 struct TriRecord {
     std::uint32_t v[3];
-    std::uint32_t flags;  // kind | provoking slot << 2
+    std::uint32_t flags;  // kind | provoking slot << 2 | record_tiny
 };
 inline constexpr std::uint32_t record_mesh = 0, record_pool = 1, record_folded = 2;
+inline constexpr std::uint32_t record_tiny = 1u << 4;  // a mesh triangle whose box is at most 4 x 4 pixels
 
 struct TriChunk {
     const FastDraw* draw = nullptr;
@@ -116,7 +118,10 @@ inline void bin_box(TriChunk& c, const PixelRect& scissor, const VertexArrays& s
     if (box.empty()) return;
     const std::uint32_t v[3] = {i0, ccw ? i1 : i2, ccw ? i2 : i1};
     const std::uint32_t slot = provoking == v[0] ? 0u : provoking == v[1] ? 1u : 2u;
-    add_record(c, {{v[0], v[1], v[2]}, (&src == &c.pool ? record_pool : record_mesh) | slot << 2}, box, bands);
+    const bool mesh = &src != &c.pool;
+    const bool tiny = mesh && pixels.x1 - pixels.x0 <= 4 && pixels.y1 - pixels.y0 <= 4;
+    add_record(c, {{v[0], v[1], v[2]}, (mesh ? record_mesh : record_pool) | slot << 2 | (tiny ? record_tiny : 0u)},
+               box, bands);
 }
 
 inline void bin_visible(TriChunk& c, const PixelRect& scissor, const VertexArrays& src, std::uint32_t i0,
@@ -596,6 +601,25 @@ public:
                             for (int k = 0; k < 3; ++k) detail::prefetch(mesh_vertices + ahead.v[k]);
                     }
                     const detail::TriRecord& rec = ch.records[bin[i]];
+                    if (detail::group_rasterizer && !lit && (rec.flags & detail::record_tiny)) {
+                        // A run of tiny triangles: drawn 16 at a time.
+                        std::size_t n = 1;
+                        while (n < std::size_t(detail::group_size) && i + n < bin.size() &&
+                               (ch.records[bin[i + n]].flags & detail::record_tiny))
+                            ++n;
+                        if (n >= std::size_t(detail::min_group)) {
+                            detail::TriangleGroup group;
+                            group.n = int(n);
+                            for (std::size_t j = 0; j < std::size_t(detail::group_size); ++j) {
+                                const detail::TriRecord& r = ch.records[bin[i + (j < n ? j : 0)]];
+                                for (int k = 0; k < 3; ++k) group.index[k][j] = r.v[k];
+                                group.slot[j] = r.flags >> 2 & 3u;
+                            }
+                            detail::rasterize_group(mesh_vertices, group, draw.raster, bt, counts);
+                            i += n - 1;
+                            continue;
+                        }
+                    }
                     const std::uint32_t kind = rec.flags & 3u;
                     if (kind == detail::record_folded) {
                         detail::rasterize_folded(ch.folds[rec.v[0]], draw, bt, counts);
@@ -603,7 +627,7 @@ public:
                     }
                     const detail::VertexArrays& s = kind == detail::record_pool ? ch.pool : draw.vertices;
                     if (!lit) {
-                        const detail::PackedVertex& pr = s.v[rec.v[rec.flags >> 2]];
+                        const detail::PackedVertex& pr = s.v[rec.v[rec.flags >> 2 & 3u]];
                         const float provoking[3] = {pr.r, pr.g, pr.b};
                         if (detail::rasterize_tiny(s.v[rec.v[0]], s.v[rec.v[1]], s.v[rec.v[2]], draw.raster, provoking,
                                                    bt, counts))
@@ -623,7 +647,7 @@ public:
                     }
                     // From the vertex array (not from t, just written: a wide load of
                     // narrow stores would wait for them).
-                    const detail::PackedVertex& pr = s.v[rec.v[rec.flags >> 2]];
+                    const detail::PackedVertex& pr = s.v[rec.v[rec.flags >> 2 & 3u]];
                     const float provoking[3] = {pr.r, pr.g, pr.b};
                     const detail::ShadeCounts n = detail::rasterize_band(t, draw.raster, provoking, bt, lit);
                     counts.fragments += n.fragments;

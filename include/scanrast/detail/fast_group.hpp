@@ -1,0 +1,200 @@
+#pragma once
+// The fast path's group rasterizer, for AVX-512 with conflict detection:
+// up to 16 consecutive tiny triangles of a band (boxes of at most 4 x 4
+// pixels, unlit) drawn in one pass. Setup and coverage take one triangle
+// per lane; the covered pixels are then listed triangle by triangle, in
+// submission order, and shaded 16 fragments per vector, whatever triangle
+// each comes from. A dense mesh's triangles cover a pixel or two each, so
+// this fills the lanes that one triangle at a time leaves empty.
+//
+// Every value is computed as rasterize_tiny computes it (the same edge
+// values, barycentrics and planes), so the image is the same bit for bit.
+// Fragments of one vector that hit the same pixel (overlapping triangles)
+// are written in rounds, an earlier one before a later one, so each pixel
+// sees its fragments in submission order.
+
+#include <bit>
+#include <cstdint>
+
+#include "fast_raster.hpp"
+#include "simd.hpp"
+
+namespace scanrast::detail {
+
+#if SCANRAST_SIMD_WIDTH == 16 && defined(__AVX512CD__) && defined(__AVX512VL__)
+inline constexpr bool group_rasterizer = true;
+#else
+inline constexpr bool group_rasterizer = false;
+#endif
+inline constexpr int group_size = 16;
+// Fewer consecutive tiny triangles than this take rasterize_tiny one by one.
+inline constexpr int min_group = 4;
+
+// The triangles of a group: the vertex indices (counter-clockwise) and
+// provoking slot of each, lanes n..15 repeating lane 0.
+struct TriangleGroup {
+    alignas(64) std::uint32_t index[3][group_size];
+    alignas(64) std::uint32_t slot[group_size];
+    int n = 0;
+};
+
+#if SCANRAST_SIMD_WIDTH == 16 && defined(__AVX512CD__) && defined(__AVX512VL__)
+template <DepthFunc Func>
+inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& group, const RasterState& s,
+                            const BandTarget& bt, ShadeCounts& counts) {
+    using simd::F;
+    using simd::I;
+    using simd::M;
+    constexpr std::int32_t one = std::int32_t(subpixel_one);
+    const auto* words = reinterpret_cast<const std::int32_t*>(vertices);  // PackedVertex: 8 words
+    // The vertices, a triangle per lane.
+    I x[3], y[3];
+    F z[3], q[3], r[3], g[3], b[3];
+    for (int k = 0; k < 3; ++k) {
+        const I key = I::load(reinterpret_cast<const std::int32_t*>(group.index[k])).shl<3>();
+        I zi, qi, ri, gi;
+        simd::gather_pair(words, key, x[k], y[k]);
+        simd::gather_pair(words + 2, key, zi, qi);
+        simd::gather_pair(words + 4, key, ri, gi);
+        z[k] = simd::as_float(zi), q[k] = simd::as_float(qi), r[k] = simd::as_float(ri), g[k] = simd::as_float(gi);
+        b[k] = simd::as_float(I::gather(words + 6, key));
+    }
+    // The box in this band, as rasterize_tiny clips it.
+    const I round_up = I::set1(one - 1), px1 = I::set1(1);
+    const I x0 = simd::max((simd::min(x[0], simd::min(x[1], x[2])) + round_up).shr<subpixel_bits>(), I::set1(bt.clip.x0));
+    const I y0 = simd::max((simd::min(y[0], simd::min(y[1], y[2])) + round_up).shr<subpixel_bits>(), I::set1(bt.clip.y0));
+    const I w = simd::min(simd::max(x[0], simd::max(x[1], x[2])).shr<subpixel_bits>() + px1, I::set1(bt.clip.x1)) - x0;
+    const I h = simd::min(simd::max(y[0], simd::max(y[1], y[2])).shr<subpixel_bits>() + px1, I::set1(bt.clip.y1)) - y0;
+    const M active = M::first(group.n) & (w >= px1) & (h >= px1);
+    // Edge function i (from vertex i + 1 to i + 2) at the box's first pixel,
+    // its steps per pixel, and the fill rule's bias (0 for a left or bottom
+    // edge, else -1: inside is E + bias >= 0).
+    const I zero = I::set1(0), ox = x0.shl<subpixel_bits>(), oy = y0.shl<subpixel_bits>();
+    I c[3], biased[3], step_x[3], step_y[3];
+    for (int i = 0; i < 3; ++i) {
+        const int a = (i + 1) % 3, e = (i + 2) % 3;
+        const I dx = x[e] - x[a], dy = y[e] - y[a];
+        c[i] = dx * (oy - y[a]) - dy * (ox - x[a]);
+        step_x[i] = zero - dy.shl<subpixel_bits>();
+        step_y[i] = dx.shl<subpixel_bits>();
+        const M owns = ~(dy >= zero) | ((dy >= zero) & (zero >= dy) & ~(zero >= dx));
+        biased[i] = c[i] + I{_mm512_maskz_mov_epi32(__mmask16(~owns.m), _mm512_set1_epi32(-1))};
+    }
+    // Coverage of the 4 x 4 pixels from the box's first, pixel p = 4 py + px
+    // as bit p of each triangle's mask.
+    __m512i masks = _mm512_setzero_si512();
+    std::uint64_t fragments = 0;
+    for (int py = 0; py < 4; ++py) {
+        const M rows = active & (h >= I::set1(py + 1));
+        I e0 = biased[0], e1 = biased[1], e2 = biased[2];
+        for (int px = 0; px < 4; ++px) {
+            const M cover = rows & (w >= I::set1(px + 1)) & ((e0 | e1 | e2) >= zero);
+            masks = _mm512_mask_or_epi32(masks, cover.m, masks, _mm512_set1_epi32(1 << (4 * py + px)));
+            fragments += unsigned(std::popcount(cover.bits()));
+            e0 = e0 + step_x[0], e1 = e1 + step_x[1], e2 = e2 + step_x[2];
+        }
+        for (int i = 0; i < 3; ++i) biased[i] = biased[i] + step_y[i];
+    }
+    if (fragments == 0) return;
+    counts.fragments += fragments;
+    // The fragments in submission order: triangle t's pixels p as t << 4 | p.
+    alignas(64) std::int32_t mask_of[group_size];
+    _mm512_store_si512(mask_of, masks);
+    alignas(64) std::int32_t list[group_size * 16 + group_size];
+    int count = 0;
+    const __m512i ramp = I::ramp().v;
+    for (int t = 0; t < group.n; ++t) {
+        const auto m = __mmask16(mask_of[t]);
+        _mm512_storeu_si512(list + count, _mm512_maskz_compress_epi32(m, _mm512_or_si512(ramp, _mm512_set1_epi32(t << 4))));
+        count += std::popcount(unsigned(m));
+    }
+    // Per triangle, the planes as rasterize_tiny sets them up.
+    const I area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+    const __m512d ones = _mm512_set1_pd(1.0);
+    const F inv_area{_mm512_insertf32x8(
+        _mm512_castps256_ps512(_mm512_cvtpd_ps(_mm512_div_pd(ones, _mm512_cvtepi32_pd(_mm512_castsi512_si256(area.v))))),
+        _mm512_cvtpd_ps(_mm512_div_pd(ones, _mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(area.v, 1)))), 1)};
+    const bool flat = s.shading == Shading::flat, perspective = s.interpolation == Interpolation::perspective;
+    F base[5], d1[5], d2[5];  // z, q, r, g, b (q and colour numerators times q when perspective)
+    const auto set = [&](int p, F a0, F a1, F a2) { base[p] = a0, d1[p] = a1 - a0, d2[p] = a2 - a0; };
+    set(0, z[0], z[1], z[2]);
+    if (flat) {
+        const I slot = I::load(reinterpret_cast<const std::int32_t*>(group.slot));
+        const M second = (slot >= px1) & ~(slot >= I::set1(2)), third = slot >= I::set1(2);
+        const auto pick = [&](const F (&v)[3]) { return simd::select(third, v[2], simd::select(second, v[1], v[0])); };
+        base[2] = pick(r), base[3] = pick(g), base[4] = pick(b);
+    } else if (perspective) {
+        set(1, q[0], q[1], q[2]);
+        set(2, r[0] * q[0], r[1] * q[1], r[2] * q[2]);
+        set(3, g[0] * q[0], g[1] * q[1], g[2] * q[2]);
+        set(4, b[0] * q[0], b[1] * q[1], b[2] * q[2]);
+    } else {
+        set(2, r[0], r[1], r[2]), set(3, g[0], g[1], g[2]), set(4, b[0], b[1], b[2]);
+    }
+    // The fragments, 16 at a time.
+    std::uint64_t passed = 0;
+    for (int f = 0; f < count; f += group_size) {
+        const M valid = M::first(count - f);
+        const __m512i fv = _mm512_loadu_si512(list + f);
+        const __m512i t = _mm512_srli_epi32(fv, 4);
+        const I lx{_mm512_and_si512(fv, _mm512_set1_epi32(3))}, ly{_mm512_and_si512(_mm512_srli_epi32(fv, 2), _mm512_set1_epi32(3))};
+        const auto of_i = [&](I v) { return I{_mm512_permutexvar_epi32(t, v.v)}; };
+        const auto of_f = [&](F v) { return F{_mm512_permutexvar_ps(t, v.v)}; };
+        const I e1 = of_i(c[1]) + of_i(step_x[1]) * lx + of_i(step_y[1]) * ly;
+        const I e2 = of_i(c[2]) + of_i(step_x[2]) * lx + of_i(step_y[2]) * ly;
+        const F ia = of_f(inv_area), l1 = simd::to_float(e1) * ia, l2 = simd::to_float(e2) * ia;
+        const auto plane = [&](int p) { return simd::fmadd(l2, of_f(d2[p]), simd::fmadd(l1, of_f(d1[p]), of_f(base[p]))); };
+        const F zf = simd::clamp01(plane(0));
+        F rf, gf, bf;
+        if (flat) {
+            rf = of_f(base[2]), gf = of_f(base[3]), bf = of_f(base[4]);
+        } else if (perspective) {
+            const F inv_q = simd::rcp(plane(1));
+            rf = plane(2) * inv_q, gf = plane(3) * inv_q, bf = plane(4) * inv_q;
+        } else {
+            rf = plane(2), gf = plane(3), bf = plane(4);
+        }
+        const F k = F::set1(255.0f);
+        const I rgba = simd::pack_rgba8(simd::round_to_int(rf * k), simd::round_to_int(gf * k), simd::round_to_int(bf * k));
+        // Pixel addresses (a framebuffer has at most 2^28 pixels).
+        const I at = (I::set1(bt.height - 1) - (of_i(y0) + ly)) * I::set1(bt.width) + of_i(x0) + lx;
+        // Lanes with an earlier lane at the same pixel wait for it: rounds.
+        const __m512i conflicts = _mm512_maskz_conflict_epi32(valid.m, at.v);
+        for (auto remaining = valid.m; remaining != 0;) {
+            const __mmask16 blocked = _mm512_mask_test_epi32_mask(remaining, conflicts, _mm512_set1_epi32(remaining));
+            const auto ready = __mmask16(remaining & ~blocked);
+            M pass{ready};
+            if (s.depth_test) {
+                const F stored{_mm512_mask_i32gather_ps(_mm512_setzero_ps(), ready, at.v, bt.depth, 4)};
+                pass = pass & depth_pass<Func>(zf, stored);
+                if (s.depth_write) _mm512_mask_i32scatter_ps(bt.depth, pass.m, at.v, zf.v, 4);
+            }
+            _mm512_mask_i32scatter_epi32(bt.colour, pass.m, at.v, rgba.v, 4);
+            passed += unsigned(std::popcount(pass.bits()));
+            remaining = __mmask16(remaining & ~ready);
+        }
+    }
+    counts.passed += passed;
+}
+
+// rasterize_group for the state's depth function.
+inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& group, const RasterState& s,
+                            const BandTarget& bt, ShadeCounts& counts) {
+    switch (s.depth_test ? s.depth_func : DepthFunc::always) {
+        case DepthFunc::never: return rasterize_group<DepthFunc::never>(vertices, group, s, bt, counts);
+        case DepthFunc::less: return rasterize_group<DepthFunc::less>(vertices, group, s, bt, counts);
+        case DepthFunc::equal: return rasterize_group<DepthFunc::equal>(vertices, group, s, bt, counts);
+        case DepthFunc::lequal: return rasterize_group<DepthFunc::lequal>(vertices, group, s, bt, counts);
+        case DepthFunc::greater: return rasterize_group<DepthFunc::greater>(vertices, group, s, bt, counts);
+        case DepthFunc::notequal: return rasterize_group<DepthFunc::notequal>(vertices, group, s, bt, counts);
+        case DepthFunc::gequal: return rasterize_group<DepthFunc::gequal>(vertices, group, s, bt, counts);
+        case DepthFunc::always: break;
+    }
+    rasterize_group<DepthFunc::always>(vertices, group, s, bt, counts);
+}
+#else
+inline void rasterize_group(const PackedVertex*, const TriangleGroup&, const RasterState&, const BandTarget&,
+                            ShadeCounts&) {}  // never called: group_rasterizer is false
+#endif
+
+}  // namespace scanrast::detail
