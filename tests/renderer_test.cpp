@@ -131,6 +131,61 @@ TEST_CASE("random meshes, every option: the fast path matches the reference") {
     }
 }
 
+TEST_CASE("tiny overlapping triangles keep submission order, also drawn 16 at a time") {
+    // Hundreds of triangles of a few pixels piled on a 12 x 12 pixel patch
+    // across a band boundary (row 32), with few distinct depths: every pixel
+    // is covered many times and depth ties are common, so any change of
+    // order shows (with DepthFunc::always the last triangle must win).
+    const unsigned seed = 20261217;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    const int width = 40, height = 64;
+    for (int round = 0; round < 32; ++round) {
+        CAPTURE(seed);
+        CAPTURE(round);
+        scanrast::Mesh m;
+        for (int t = 0; t < 400; ++t) {
+            const float cx = 14.0f + 12.0f * u(rng), cy = 26.0f + 12.0f * u(rng);
+            const float z = -0.5f + 0.25f * float(int(4.0f * u(rng)));
+            for (int k = 0; k < 3; ++k) {
+                const float x = cx + 3.8f * u(rng) - 1.9f, y = cy + 3.8f * u(rng) - 1.9f;
+                m.positions.push_back({2.0f * x / float(width) - 1.0f, 2.0f * y / float(height) - 1.0f, z});
+                m.colours.push_back({u(rng), u(rng), u(rng)});
+                m.indices.push_back(std::uint32_t(m.indices.size()));
+            }
+        }
+        scanrast::Pipeline p;
+        p.lighting = false;
+        scanrast::Options& o = p.options;
+        o.cull = scanrast::CullMode::none;
+        o.shading = round % 3 == 1 ? scanrast::Shading::flat : scanrast::Shading::gouraud;
+        o.depth_func = std::array{scanrast::DepthFunc::always, scanrast::DepthFunc::less, scanrast::DepthFunc::lequal,
+                                  scanrast::DepthFunc::equal, scanrast::DepthFunc::greater, scanrast::DepthFunc::gequal,
+                                  scanrast::DepthFunc::notequal, scanrast::DepthFunc::never}[round % 8];
+        o.depth_write = round % 16 < 12;
+        o.depth_test = round % 16 != 15;
+        Framebuffer ref(width, height), fast(width, height);
+        const float clear_depth = round % 2 ? 0.5f : 1.0f;
+        ref.clear({0, 0, 0, 1}, clear_depth);
+        fast.clear({0, 0, 0, 1}, clear_depth);
+        scanrast::Pipeline pr = p;
+        pr.options.path = scanrast::Path::reference;
+        const scanrast::Stats rs = scanrast::draw(ref, m, pr);
+        const scanrast::Stats fs = scanrast::draw(fast, m, p);
+        check_stats_equal(fs, rs);
+        CHECK(rs.fragments_shaded > 300);  // each pixel of the patch about three times
+        int colour_mismatches = 0, depth_mismatches = 0;
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                depth_mismatches += std::abs(fast.depth(x, y) - ref.depth(x, y)) > 1e-6f;
+                const scanrast::Rgba8 a = fast.colour(x, y), b = ref.colour(x, y);
+                colour_mismatches += std::abs(a.r - b.r) > 1 || std::abs(a.g - b.g) > 1 || std::abs(a.b - b.b) > 1;
+            }
+        CHECK(depth_mismatches == 0);
+        CHECK(colour_mismatches == 0);
+    }
+}
+
 TEST_CASE("the image is bit-identical for 1, 2, 3 and 8 threads") {
     for (const char* name : {"field", "fill", "sphere"}) {
         CAPTURE(name);
