@@ -39,6 +39,13 @@ struct TriangleGroup {
 };
 
 #if SCANRAST_SIMD_WIDTH == 16 && defined(__AVX512CD__) && defined(__AVX512VL__)
+// Intrinsics used directly: GCC 12's warnings about their self-initialised
+// undefined vectors are off here as in simd.hpp (bug 105593).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 template <DepthFunc Func>
 inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& group, const RasterState& s,
                             const BandTarget& bt, ShadeCounts& counts) {
@@ -192,6 +199,9 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
     }
     rasterize_group<DepthFunc::always>(vertices, group, s, bt, counts);
 }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #else
 inline void rasterize_group(const PackedVertex*, const TriangleGroup&, const RasterState&, const BandTarget&,
                             ShadeCounts&) {}  // never called: group_rasterizer is false
