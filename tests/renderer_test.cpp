@@ -132,7 +132,8 @@ TEST_CASE("random meshes, every option: the fast path matches the reference") {
 }
 
 TEST_CASE("tiny overlapping triangles keep submission order, also drawn 16 at a time") {
-    // Hundreds of triangles of a few pixels piled on a 12 x 12 pixel patch
+    // Hundreds of triangles of a few pixels (boxes up to 4 x 4 or, every
+    // other pair of rounds, up to 8 x 8) piled on a 12 x 12 pixel patch
     // across a band boundary (row 32), with few distinct depths: every pixel
     // is covered many times and depth ties are common, so any change of
     // order shows (with DepthFunc::always the last triangle must win).
@@ -144,11 +145,12 @@ TEST_CASE("tiny overlapping triangles keep submission order, also drawn 16 at a 
         CAPTURE(seed);
         CAPTURE(round);
         scanrast::Mesh m;
+        const float spread = round / 2 % 2 ? 7.6f : 3.8f;  // vertex extent below 4 or 8 pixels
         for (int t = 0; t < 400; ++t) {
             const float cx = 14.0f + 12.0f * u(rng), cy = 26.0f + 12.0f * u(rng);
             const float z = -0.5f + 0.25f * float(int(4.0f * u(rng)));
             for (int k = 0; k < 3; ++k) {
-                const float x = cx + 3.8f * u(rng) - 1.9f, y = cy + 3.8f * u(rng) - 1.9f;
+                const float x = cx + spread * (u(rng) - 0.5f), y = cy + spread * (u(rng) - 0.5f);
                 m.positions.push_back({2.0f * x / float(width) - 1.0f, 2.0f * y / float(height) - 1.0f, z});
                 m.colours.push_back({u(rng), u(rng), u(rng)});
                 m.indices.push_back(std::uint32_t(m.indices.size()));

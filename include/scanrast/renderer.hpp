@@ -74,10 +74,12 @@ struct FastDraw {
 // takes its colour from.
 struct TriRecord {
     std::uint32_t v[3];
-    std::uint32_t flags;  // kind | provoking slot << 2 | record_tiny
+    std::uint32_t flags;  // kind | provoking slot << 2 | record_tiny, record_wide, record_tall
 };
 inline constexpr std::uint32_t record_mesh = 0, record_pool = 1, record_folded = 2;
-inline constexpr std::uint32_t record_tiny = 1u << 4;  // a mesh triangle whose box is at most 4 x 4 pixels
+// A mesh triangle whose box is at most 8 x 8 pixels (the group rasterizer
+// takes it), wider than 4, taller than 4 (it takes 2 or 4 lanes).
+inline constexpr std::uint32_t record_tiny = 1u << 4, record_wide = 1u << 5, record_tall = 1u << 6;
 
 struct TriChunk {
     const FastDraw* draw = nullptr;
@@ -119,9 +121,10 @@ inline void bin_box(TriChunk& c, const PixelRect& scissor, const VertexArrays& s
     const std::uint32_t v[3] = {i0, ccw ? i1 : i2, ccw ? i2 : i1};
     const std::uint32_t slot = provoking == v[0] ? 0u : provoking == v[1] ? 1u : 2u;
     const bool mesh = &src != &c.pool;
-    const bool tiny = mesh && pixels.x1 - pixels.x0 <= 4 && pixels.y1 - pixels.y0 <= 4;
-    add_record(c, {{v[0], v[1], v[2]}, (mesh ? record_mesh : record_pool) | slot << 2 | (tiny ? record_tiny : 0u)},
-               box, bands);
+    const int w = pixels.x1 - pixels.x0, h = pixels.y1 - pixels.y0;
+    const std::uint32_t size = !mesh || w > 8 || h > 8 ? 0u
+                                                     : record_tiny | (w > 4 ? record_wide : 0u) | (h > 4 ? record_tall : 0u);
+    add_record(c, {{v[0], v[1], v[2]}, (mesh ? record_mesh : record_pool) | slot << 2 | size}, box, bands);
 }
 
 inline void bin_visible(TriChunk& c, const PixelRect& scissor, const VertexArrays& src, std::uint32_t i0,
@@ -602,18 +605,28 @@ public:
                     }
                     const detail::TriRecord& rec = ch.records[bin[i]];
                     if (detail::group_rasterizer && !lit && (rec.flags & detail::record_tiny)) {
-                        // A run of tiny triangles: drawn 16 at a time.
-                        std::size_t n = 1;
-                        while (n < std::size_t(detail::group_size) && i + n < bin.size() &&
-                               (ch.records[bin[i + n]].flags & detail::record_tiny))
-                            ++n;
-                        if (n >= std::size_t(detail::min_group)) {
-                            detail::TriangleGroup group;
-                            group.n = int(n);
-                            for (std::size_t j = 0; j < std::size_t(detail::group_size); ++j) {
-                                const detail::TriRecord& r = ch.records[bin[i + (j < n ? j : 0)]];
-                                for (int k = 0; k < 3; ++k) group.index[k][j] = r.v[k];
-                                group.slot[j] = r.flags >> 2 & 3u;
+                        // A run of tiny triangles: drawn 16 lanes at a time, a lane per
+                        // 4 x 4 part of a box.
+                        detail::TriangleGroup group;
+                        std::size_t n = 0;
+                        for (; i + n < bin.size(); ++n) {
+                            const detail::TriRecord& r = ch.records[bin[i + n]];
+                            if (!(r.flags & detail::record_tiny)) break;
+                            const int columns = r.flags & detail::record_wide ? 2 : 1;
+                            const int rows = r.flags & detail::record_tall ? 2 : 1;
+                            if (group.n + columns * rows > detail::group_size) break;
+                            for (int py = 0; py < rows; ++py)
+                                for (int px = 0; px < columns; ++px) {
+                                    for (int k = 0; k < 3; ++k) group.index[k][group.n] = r.v[k];
+                                    group.slot[group.n] = r.flags >> 2 & 3u;
+                                    group.part[group.n] = std::uint32_t(px | py << 1);
+                                    ++group.n;
+                                }
+                        }
+                        if (group.n >= detail::min_group) {
+                            for (int j = group.n; j < detail::group_size; ++j) {
+                                for (int k = 0; k < 3; ++k) group.index[k][j] = group.index[k][0];
+                                group.slot[j] = group.slot[0], group.part[j] = 0;
                             }
                             detail::rasterize_group(mesh_vertices, group, draw.raster, bt, counts);
                             i += n - 1;

@@ -1,10 +1,10 @@
 #pragma once
 // The fast path's group rasterizer, for AVX-512 with conflict detection:
-// up to 16 consecutive tiny triangles of a band (boxes of at most 4 x 4
-// pixels, unlit) drawn in one pass. Setup and coverage take one triangle
-// per lane; the covered pixels are then listed triangle by triangle, in
-// submission order, and shaded 16 fragments per vector, whatever triangle
-// each comes from. A dense mesh's triangles cover a pixel or two each, so
+// consecutive tiny triangles of a band (boxes of at most 8 x 8 pixels,
+// unlit) drawn 16 lanes at a time. Setup and coverage take one lane per
+// 4 x 4 part of a box; the covered pixels are then listed lane by lane (so
+// triangle by triangle, in submission order) and shaded 16 fragments per
+// vector, whatever triangle each comes from. A dense mesh's triangles cover a pixel or two each, so
 // this fills the lanes that one triangle at a time leaves empty.
 //
 // Every value is computed as rasterize_tiny computes it (the same edge
@@ -30,11 +30,14 @@ inline constexpr int group_size = 16;
 // Fewer consecutive tiny triangles than this take rasterize_tiny one by one.
 inline constexpr int min_group = 4;
 
-// The triangles of a group: the vertex indices (counter-clockwise) and
-// provoking slot of each, lanes n..15 repeating lane 0.
+// The lanes of a group: the vertex indices (counter-clockwise) and
+// provoking slot of each lane's triangle, and which 4 x 4 part of its box
+// the lane takes (bit 0: the right half, bit 1: the upper half); lanes
+// n..15 repeat lane 0.
 struct TriangleGroup {
     alignas(64) std::uint32_t index[3][group_size];
     alignas(64) std::uint32_t slot[group_size];
+    alignas(64) std::uint32_t part[group_size];
     int n = 0;
 };
 
@@ -66,12 +69,19 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
         z[k] = simd::as_float(zi), q[k] = simd::as_float(qi), r[k] = simd::as_float(ri), g[k] = simd::as_float(gi);
         b[k] = simd::as_float(I::gather(words + 6, key));
     }
-    // The box in this band, as rasterize_tiny clips it.
-    const I round_up = I::set1(one - 1), px1 = I::set1(1);
-    const I x0 = simd::max((simd::min(x[0], simd::min(x[1], x[2])) + round_up).shr<subpixel_bits>(), I::set1(bt.clip.x0));
-    const I y0 = simd::max((simd::min(y[0], simd::min(y[1], y[2])) + round_up).shr<subpixel_bits>(), I::set1(bt.clip.y0));
-    const I w = simd::min(simd::max(x[0], simd::max(x[1], x[2])).shr<subpixel_bits>() + px1, I::set1(bt.clip.x1)) - x0;
-    const I h = simd::min(simd::max(y[0], simd::max(y[1], y[2])).shr<subpixel_bits>() + px1, I::set1(bt.clip.y1)) - y0;
+    // The lane's part of the box (4 x 4 pixels from the box's first pixel,
+    // plus 4 to the right and / or up), clipped to this band.
+    const I round_up = I::set1(one - 1), px1 = I::set1(1), four = I::set1(4);
+    const I part = I::load(reinterpret_cast<const std::int32_t*>(group.part));
+    const I part_x = (part & px1).shl<2>(), part_y = (part & I::set1(2)).shl<1>();
+    const I bx = (simd::min(x[0], simd::min(x[1], x[2])) + round_up).shr<subpixel_bits>() + part_x;
+    const I by = (simd::min(y[0], simd::min(y[1], y[2])) + round_up).shr<subpixel_bits>() + part_y;
+    const I x0 = simd::max(bx, I::set1(bt.clip.x0)), y0 = simd::max(by, I::set1(bt.clip.y0));
+    const I x1 = simd::min(simd::min(simd::max(x[0], simd::max(x[1], x[2])).shr<subpixel_bits>() + px1, bx + four),
+                           I::set1(bt.clip.x1));
+    const I y1 = simd::min(simd::min(simd::max(y[0], simd::max(y[1], y[2])).shr<subpixel_bits>() + px1, by + four),
+                           I::set1(bt.clip.y1));
+    const I w = x1 - x0, h = y1 - y0;
     const M active = M::first(group.n) & (w >= px1) & (h >= px1);
     // Edge function i (from vertex i + 1 to i + 2) at the box's first pixel,
     // its steps per pixel, and the fill rule's bias (0 for a left or bottom
