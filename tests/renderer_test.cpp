@@ -49,6 +49,31 @@ void check_stats_equal(const scanrast::Stats& a, const scanrast::Stats& b) {
     CHECK(a.fragments_passed == b.fragments_passed);
 }
 
+// Draws m with p into two framebuffers cleared alike, on the fast path and
+// the reference: the same statistics, depth within 1e-6 and colour within
+// 1/255 at every pixel. Returns the reference's statistics.
+scanrast::Stats check_fast_matches_reference(const scanrast::Mesh& m, const scanrast::Pipeline& p, int width, int height,
+                                             float clear_depth) {
+    Framebuffer ref(width, height), fast(width, height);
+    ref.clear({0, 0, 0, 1}, clear_depth);
+    fast.clear({0, 0, 0, 1}, clear_depth);
+    scanrast::Pipeline pr = p;
+    pr.options.path = scanrast::Path::reference;
+    const scanrast::Stats rs = scanrast::draw(ref, m, pr);
+    const scanrast::Stats fs = scanrast::draw(fast, m, p);
+    check_stats_equal(fs, rs);
+    int colour_mismatches = 0, depth_mismatches = 0;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            depth_mismatches += std::abs(fast.depth(x, y) - ref.depth(x, y)) > 1e-6f;
+            const scanrast::Rgba8 a = fast.colour(x, y), b = ref.colour(x, y);
+            colour_mismatches += std::abs(a.r - b.r) > 1 || std::abs(a.g - b.g) > 1 || std::abs(a.b - b.b) > 1;
+        }
+    CHECK(depth_mismatches == 0);
+    CHECK(colour_mismatches == 0);
+    return rs;
+}
+
 bool same_pixels(const Framebuffer& a, const Framebuffer& b) {
     return std::equal(a.colour_pixels().begin(), a.colour_pixels().end(), b.colour_pixels().begin()) &&
            std::equal(a.depth_values().begin(), a.depth_values().end(), b.depth_values().begin());
@@ -110,24 +135,7 @@ TEST_CASE("random meshes, every option: the fast path matches the reference") {
                                   scanrast::DepthFunc::always}[round % 4];
         o.depth_write = round % 7 != 3;
         if (round % 8 == 5) o.viewport = scanrast::Viewport{13, -7, 90, 70};
-        Framebuffer ref(97, 71), fast(97, 71);
-        const float clear_depth = o.depth_func == scanrast::DepthFunc::greater ? 0.0f : 1.0f;
-        ref.clear({0, 0, 0, 1}, clear_depth);
-        fast.clear({0, 0, 0, 1}, clear_depth);
-        scanrast::Pipeline pr = p;
-        pr.options.path = scanrast::Path::reference;
-        const scanrast::Stats rs = scanrast::draw(ref, m, pr);
-        const scanrast::Stats fs = scanrast::draw(fast, m, p);
-        check_stats_equal(fs, rs);
-        int colour_mismatches = 0, depth_mismatches = 0;
-        for (int y = 0; y < 71; ++y)
-            for (int x = 0; x < 97; ++x) {
-                depth_mismatches += std::abs(fast.depth(x, y) - ref.depth(x, y)) > 1e-6f;
-                const scanrast::Rgba8 a = fast.colour(x, y), b = ref.colour(x, y);
-                colour_mismatches += std::abs(a.r - b.r) > 1 || std::abs(a.g - b.g) > 1 || std::abs(a.b - b.b) > 1;
-            }
-        CHECK(depth_mismatches == 0);
-        CHECK(colour_mismatches == 0);
+        check_fast_matches_reference(m, p, 97, 71, o.depth_func == scanrast::DepthFunc::greater ? 0.0f : 1.0f);
     }
 }
 
@@ -166,25 +174,8 @@ TEST_CASE("tiny overlapping triangles keep submission order, also drawn 16 at a 
                                   scanrast::DepthFunc::notequal, scanrast::DepthFunc::never}[round % 8];
         o.depth_write = round % 16 < 12;
         o.depth_test = round % 16 != 15;
-        Framebuffer ref(width, height), fast(width, height);
-        const float clear_depth = round % 2 ? 0.5f : 1.0f;
-        ref.clear({0, 0, 0, 1}, clear_depth);
-        fast.clear({0, 0, 0, 1}, clear_depth);
-        scanrast::Pipeline pr = p;
-        pr.options.path = scanrast::Path::reference;
-        const scanrast::Stats rs = scanrast::draw(ref, m, pr);
-        const scanrast::Stats fs = scanrast::draw(fast, m, p);
-        check_stats_equal(fs, rs);
+        const scanrast::Stats rs = check_fast_matches_reference(m, p, width, height, round % 2 ? 0.5f : 1.0f);
         CHECK(rs.fragments_shaded > 300);  // each pixel of the patch about three times
-        int colour_mismatches = 0, depth_mismatches = 0;
-        for (int y = 0; y < height; ++y)
-            for (int x = 0; x < width; ++x) {
-                depth_mismatches += std::abs(fast.depth(x, y) - ref.depth(x, y)) > 1e-6f;
-                const scanrast::Rgba8 a = fast.colour(x, y), b = ref.colour(x, y);
-                colour_mismatches += std::abs(a.r - b.r) > 1 || std::abs(a.g - b.g) > 1 || std::abs(a.b - b.b) > 1;
-            }
-        CHECK(depth_mismatches == 0);
-        CHECK(colour_mismatches == 0);
     }
 }
 

@@ -197,17 +197,7 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
 // rasterize_group for the state's depth function.
 inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& group, const RasterState& s,
                             const BandTarget& bt, ShadeCounts& counts) {
-    switch (s.depth_test ? s.depth_func : DepthFunc::always) {
-        case DepthFunc::never: return rasterize_group<DepthFunc::never>(vertices, group, s, bt, counts);
-        case DepthFunc::less: return rasterize_group<DepthFunc::less>(vertices, group, s, bt, counts);
-        case DepthFunc::equal: return rasterize_group<DepthFunc::equal>(vertices, group, s, bt, counts);
-        case DepthFunc::lequal: return rasterize_group<DepthFunc::lequal>(vertices, group, s, bt, counts);
-        case DepthFunc::greater: return rasterize_group<DepthFunc::greater>(vertices, group, s, bt, counts);
-        case DepthFunc::notequal: return rasterize_group<DepthFunc::notequal>(vertices, group, s, bt, counts);
-        case DepthFunc::gequal: return rasterize_group<DepthFunc::gequal>(vertices, group, s, bt, counts);
-        case DepthFunc::always: break;
-    }
-    rasterize_group<DepthFunc::always>(vertices, group, s, bt, counts);
+    with_depth_func(s, [&](auto func) { rasterize_group<decltype(func)::value>(vertices, group, s, bt, counts); });
 }
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop

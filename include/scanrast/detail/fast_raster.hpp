@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <type_traits>
 
 #include "../framebuffer.hpp"
 #include "../raster.hpp"
@@ -427,36 +428,35 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
     return counts;
 }
 
-// rasterize_tiny for the state's depth function.
+// Calls f(std::integral_constant<DepthFunc, func>{}) for the state's depth
+// function (always when the test is off): each depth function gets its own
+// instance of the inner loops, with the comparison fixed.
+template <class Fn>
+SCANRAST_LANE_INLINE decltype(auto) with_depth_func(const RasterState& s, Fn&& f) {
+    using D = DepthFunc;
+    switch (s.depth_test ? s.depth_func : D::always) {
+        case D::never: return f(std::integral_constant<D, D::never>{});
+        case D::less: return f(std::integral_constant<D, D::less>{});
+        case D::equal: return f(std::integral_constant<D, D::equal>{});
+        case D::lequal: return f(std::integral_constant<D, D::lequal>{});
+        case D::greater: return f(std::integral_constant<D, D::greater>{});
+        case D::notequal: return f(std::integral_constant<D, D::notequal>{});
+        case D::gequal: return f(std::integral_constant<D, D::gequal>{});
+        case D::always: break;
+    }
+    return f(std::integral_constant<D, D::always>{});
+}
+
 inline bool rasterize_tiny(const PackedVertex& v0, const PackedVertex& v1, const PackedVertex& v2, const RasterState& s,
                            const float provoking[3], const BandTarget& bt, ShadeCounts& counts) {
-    switch (s.depth_test ? s.depth_func : DepthFunc::always) {
-        case DepthFunc::never: return rasterize_tiny<DepthFunc::never>(v0, v1, v2, s, provoking, bt, counts);
-        case DepthFunc::less: return rasterize_tiny<DepthFunc::less>(v0, v1, v2, s, provoking, bt, counts);
-        case DepthFunc::equal: return rasterize_tiny<DepthFunc::equal>(v0, v1, v2, s, provoking, bt, counts);
-        case DepthFunc::lequal: return rasterize_tiny<DepthFunc::lequal>(v0, v1, v2, s, provoking, bt, counts);
-        case DepthFunc::greater: return rasterize_tiny<DepthFunc::greater>(v0, v1, v2, s, provoking, bt, counts);
-        case DepthFunc::notequal: return rasterize_tiny<DepthFunc::notequal>(v0, v1, v2, s, provoking, bt, counts);
-        case DepthFunc::gequal: return rasterize_tiny<DepthFunc::gequal>(v0, v1, v2, s, provoking, bt, counts);
-        case DepthFunc::always: break;
-    }
-    return rasterize_tiny<DepthFunc::always>(v0, v1, v2, s, provoking, bt, counts);
+    return with_depth_func(s, [&](auto func) {
+        return rasterize_tiny<decltype(func)::value>(v0, v1, v2, s, provoking, bt, counts);
+    });
 }
 
 inline ShadeCounts rasterize_band(const FastTriangle& t, const RasterState& s, const float provoking[3],
-                                  const BandTarget& bt,
-                                  const VertexUniforms* lit) {
-    switch (s.depth_test ? s.depth_func : DepthFunc::always) {
-        case DepthFunc::never: return rasterize_band_impl<DepthFunc::never>(t, s, provoking, bt, lit);
-        case DepthFunc::less: return rasterize_band_impl<DepthFunc::less>(t, s, provoking, bt, lit);
-        case DepthFunc::equal: return rasterize_band_impl<DepthFunc::equal>(t, s, provoking, bt, lit);
-        case DepthFunc::lequal: return rasterize_band_impl<DepthFunc::lequal>(t, s, provoking, bt, lit);
-        case DepthFunc::greater: return rasterize_band_impl<DepthFunc::greater>(t, s, provoking, bt, lit);
-        case DepthFunc::notequal: return rasterize_band_impl<DepthFunc::notequal>(t, s, provoking, bt, lit);
-        case DepthFunc::gequal: return rasterize_band_impl<DepthFunc::gequal>(t, s, provoking, bt, lit);
-        case DepthFunc::always: break;
-    }
-    return rasterize_band_impl<DepthFunc::always>(t, s, provoking, bt, lit);
+                                  const BandTarget& bt, const VertexUniforms* lit) {
+    return with_depth_func(s, [&](auto func) { return rasterize_band_impl<decltype(func)::value>(t, s, provoking, bt, lit); });
 }
 
 }  // namespace scanrast::detail
