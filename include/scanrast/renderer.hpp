@@ -235,37 +235,16 @@ inline std::uint32_t covers_no_pixel(simd::I xa, simd::I ya, simd::I xb, simd::I
                                      simd::I x0, simd::I y0, simd::I w, simd::I h) {
     using simd::I;
     using simd::M;
-    constexpr int tile = 4;
-    const I zero = I::set1(0), minus_one = I::set1(-1);
-    const M small = (I::set1(tile) >= w) & (I::set1(tile) >= h);
+    const I zero = I::set1(0), four = I::set1(4);
+    const M small = (four >= w) & (four >= h);
     if (!small.any()) return 0;
-    // Counter-clockwise order: a clockwise triangle's edges reversed, i.e.
-    // each edge's dx, dy and values negated (s = -1), as the record's swap of
-    // its second and third vertex does.
-    const I s = ((xb - xa) * (yc - ya) - (xc - xa) * (yb - ya)).shr<31>() | I::set1(1);
-    const I from_x[3] = {xb, xc, xa}, from_y[3] = {yb, yc, ya}, to_x[3] = {xc, xa, xb}, to_y[3] = {yc, ya, yb};
-    const I px = x0.shl<subpixel_bits>(), py = y0.shl<subpixel_bits>();
-    I row[3], step_x[3], step_y[3];
-    for (int i = 0; i < 3; ++i) {
-        const I dx = (to_x[i] - from_x[i]) * s, dy = (to_y[i] - from_y[i]) * s;
-        // E + bias >= 0 inside, bias 0 for a left or bottom edge (edge_function), else -1.
-        const M owns = ~(dy >= zero) | ((dy >= zero) & (zero >= dy) & ~(zero >= dx));
-        const I bias = simd::as_int(simd::select(owns, simd::as_float(zero), simd::as_float(minus_one)));
-        row[i] = dx * (py - from_y[i]) - dy * (px - from_x[i]) + bias;
-        step_x[i] = zero - dy.shl<subpixel_bits>();
-        step_y[i] = dx.shl<subpixel_bits>();
-    }
-    M covered = ~small;  // lanes not tested count as covered
-    for (int ty = 0; ty < tile; ++ty) {
-        const M in_rows = h >= I::set1(ty + 1);
-        I e0 = row[0], e1 = row[1], e2 = row[2];
-        for (int tx = 0; tx < tile; ++tx) {
-            covered = covered | (in_rows & (w >= I::set1(tx + 1)) & ((e0 | e1 | e2) >= zero));
-            e0 = e0 + step_x[0], e1 = e1 + step_x[1], e2 = e2 + step_x[2];
-        }
-        row[0] = row[0] + step_y[0], row[1] = row[1] + step_y[1], row[2] = row[2] + step_y[2];
-    }
-    return (~covered).bits();
+    // Counter-clockwise: a clockwise triangle's second and third vertex
+    // swapped, as its record has them.
+    const M cw = ~((xb - xa) * (yc - ya) - (xc - xa) * (yb - ya) >= zero);
+    const auto pick = [](M m, I a, I b) { return simd::as_int(simd::select(m, simd::as_float(a), simd::as_float(b))); };
+    const I x[3] = {xa, pick(cw, xc, xb), pick(cw, xb, xc)}, y[3] = {ya, pick(cw, yc, yb), pick(cw, yb, yc)};
+    const I masks = tile_coverage(lane_edges(x, y, x0.shl<subpixel_bits>(), y0.shl<subpixel_bits>()), w, h, small);
+    return (small & (zero >= masks)).bits();
 }
 
 inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
@@ -526,16 +505,20 @@ public:
             std::size_t draw, begin, end;
             bool bin;
         };
+        const auto small_draw = [&](std::size_t i) {
+            return draws_[i]->mesh->positions.size() <= detail::small_draw_vertices;
+        };
         std::vector<VertexTask> vtasks;
         for (std::size_t i = 0; i < draws_used_; ++i) {
             const std::size_t n = draws_[i]->mesh->positions.size();
-            if (n <= detail::small_draw_vertices)
+            if (small_draw(i))
                 vtasks.push_back({i, 0, n, true});
             else
                 for (std::size_t b = 0; b < n; b += detail::vertex_chunk)
                     vtasks.push_back({i, b, std::min(b + detail::vertex_chunk, n), false});
         }
         std::vector<std::uint32_t> vcodes(vtasks.size());
+        for (std::size_t i = 0; i < draws_used_; ++i) draws_[i]->any_code = 0;
         pool_.parallel_for(vtasks.size(), [&](std::size_t k) {
             const VertexTask& task = vtasks[k];
             detail::FastDraw& d = *draws_[task.draw];
@@ -546,16 +529,13 @@ public:
                 detail::bin_chunk(chunks_[c], chunk_scissor_[c], bands);
         });
         for (std::size_t k = 0; k < vtasks.size(); ++k)
-            if (!vtasks[k].bin) draws_[vtasks[k].draw]->any_code = 0;
-        for (std::size_t k = 0; k < vtasks.size(); ++k)
             if (!vtasks[k].bin) draws_[vtasks[k].draw]->any_code |= vcodes[k];
         const auto t1 = std::chrono::steady_clock::now();
         // 2. Assembly, cull & clip, binning of the large draws.
         std::vector<std::size_t> bin_tasks;
-        for (std::size_t k = 0; k < vtasks.size(); ++k)
-            if (!vtasks[k].bin && vtasks[k].begin == 0)
-                for (std::size_t c = first_chunk[vtasks[k].draw]; c < first_chunk[vtasks[k].draw + 1]; ++c)
-                    bin_tasks.push_back(c);
+        for (std::size_t i = 0; i < draws_used_; ++i)
+            if (!small_draw(i))
+                for (std::size_t c = first_chunk[i]; c < first_chunk[i + 1]; ++c) bin_tasks.push_back(c);
         pool_.parallel_for(bin_tasks.size(),
                            [&](std::size_t k) { detail::bin_chunk(chunks_[bin_tasks[k]], chunk_scissor_[bin_tasks[k]], bands); });
         for (std::size_t c = 0; c < nchunks; ++c)
@@ -639,13 +619,11 @@ public:
                         continue;
                     }
                     const detail::VertexArrays& s = kind == detail::record_pool ? ch.pool : draw.vertices;
-                    if (!lit) {
-                        const detail::PackedVertex& pr = s.v[rec.v[rec.flags >> 2 & 3u]];
-                        const float provoking[3] = {pr.r, pr.g, pr.b};
-                        if (detail::rasterize_tiny(s.v[rec.v[0]], s.v[rec.v[1]], s.v[rec.v[2]], draw.raster, provoking,
-                                                   bt, counts))
-                            continue;
-                    }
+                    const detail::PackedVertex& pr = s.v[rec.v[rec.flags >> 2 & 3u]];
+                    const float provoking[3] = {pr.r, pr.g, pr.b};
+                    if (!lit && detail::rasterize_tiny(s.v[rec.v[0]], s.v[rec.v[1]], s.v[rec.v[2]], draw.raster,
+                                                       provoking, bt, counts))
+                        continue;
                     detail::FastTriangle t;
                     for (int k = 0; k < 3; ++k) {
                         const std::uint32_t j = rec.v[k];
@@ -658,10 +636,6 @@ public:
                             for (int q = 0; q < 6; ++q) t.eye[q][k] = a[q];
                         }
                     }
-                    // From the vertex array (not from t, just written: a wide load of
-                    // narrow stores would wait for them).
-                    const detail::PackedVertex& pr = s.v[rec.v[rec.flags >> 2 & 3u]];
-                    const float provoking[3] = {pr.r, pr.g, pr.b};
                     const detail::ShadeCounts n = detail::rasterize_band(t, draw.raster, provoking, bt, lit);
                     counts.fragments += n.fragments;
                     counts.passed += n.passed;

@@ -83,40 +83,12 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
                            I::set1(bt.clip.y1));
     const I w = x1 - x0, h = y1 - y0;
     const M active = M::first(group.n) & (w >= px1) & (h >= px1);
-    // Edge function i (from vertex i + 1 to i + 2) at the box's first pixel,
-    // its steps per pixel, and the fill rule's bias (0 for a left or bottom
-    // edge, else -1: inside is E + bias >= 0).
-    const I zero = I::set1(0), ox = x0.shl<subpixel_bits>(), oy = y0.shl<subpixel_bits>();
-    I c[3], biased[3], step_x[3], step_y[3];
-    for (int i = 0; i < 3; ++i) {
-        const int a = (i + 1) % 3, e = (i + 2) % 3;
-        const I dx = x[e] - x[a], dy = y[e] - y[a];
-        c[i] = dx * (oy - y[a]) - dy * (ox - x[a]);
-        step_x[i] = zero - dy.shl<subpixel_bits>();
-        step_y[i] = dx.shl<subpixel_bits>();
-        const M owns = ~(dy >= zero) | ((dy >= zero) & (zero >= dy) & ~(zero >= dx));
-        biased[i] = c[i] + I{_mm512_maskz_mov_epi32(__mmask16(~owns.m), _mm512_set1_epi32(-1))};
-    }
-    // Coverage of the 4 x 4 pixels from the box's first, pixel p = 4 py + px
-    // as bit p of each triangle's mask.
-    __m512i masks = _mm512_setzero_si512();
-    std::uint64_t fragments = 0;
-    for (int py = 0; py < 4; ++py) {
-        const M rows = active & (h >= I::set1(py + 1));
-        I e0 = biased[0], e1 = biased[1], e2 = biased[2];
-        for (int px = 0; px < 4; ++px) {
-            const M cover = rows & (w >= I::set1(px + 1)) & ((e0 | e1 | e2) >= zero);
-            masks = _mm512_mask_or_epi32(masks, cover.m, masks, _mm512_set1_epi32(1 << (4 * py + px)));
-            fragments += unsigned(std::popcount(cover.bits()));
-            e0 = e0 + step_x[0], e1 = e1 + step_x[1], e2 = e2 + step_x[2];
-        }
-        for (int i = 0; i < 3; ++i) biased[i] = biased[i] + step_y[i];
-    }
-    if (fragments == 0) return;
-    counts.fragments += fragments;
-    // The fragments in submission order: triangle t's pixels p as t << 4 | p.
+    // The edge functions at the first pixel of each lane's part, and which
+    // of its pixels the triangle covers.
+    const LaneEdges edges = lane_edges(x, y, x0.shl<subpixel_bits>(), y0.shl<subpixel_bits>());
     alignas(64) std::int32_t mask_of[group_size];
-    _mm512_store_si512(mask_of, masks);
+    tile_coverage(edges, w, h, active).store(mask_of);
+    // The fragments in submission order: lane t's pixels p as t << 4 | p.
     alignas(64) std::int32_t list[group_size * 16 + group_size];
     int count = 0;
     const __m512i ramp = I::ramp().v;
@@ -125,6 +97,8 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
         _mm512_storeu_si512(list + count, _mm512_maskz_compress_epi32(m, _mm512_or_si512(ramp, _mm512_set1_epi32(t << 4))));
         count += std::popcount(unsigned(m));
     }
+    if (count == 0) return;
+    counts.fragments += unsigned(count);
     // Per triangle, the planes as rasterize_tiny sets them up.
     const I area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
     const __m512d ones = _mm512_set1_pd(1.0);
@@ -157,8 +131,8 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
         const I lx{_mm512_and_si512(fv, _mm512_set1_epi32(3))}, ly{_mm512_and_si512(_mm512_srli_epi32(fv, 2), _mm512_set1_epi32(3))};
         const auto of_i = [&](I v) { return I{_mm512_permutexvar_epi32(t, v.v)}; };
         const auto of_f = [&](F v) { return F{_mm512_permutexvar_ps(t, v.v)}; };
-        const I e1 = of_i(c[1]) + of_i(step_x[1]) * lx + of_i(step_y[1]) * ly;
-        const I e2 = of_i(c[2]) + of_i(step_x[2]) * lx + of_i(step_y[2]) * ly;
+        const I e1 = of_i(edges.at[1]) + of_i(edges.step_x[1]) * lx + of_i(edges.step_y[1]) * ly;
+        const I e2 = of_i(edges.at[2]) + of_i(edges.step_x[2]) * lx + of_i(edges.step_y[2]) * ly;
         const F ia = of_f(inv_area), l1 = simd::to_float(e1) * ia, l2 = simd::to_float(e2) * ia;
         const auto plane = [&](int p) { return simd::fmadd(l2, of_f(d2[p]), simd::fmadd(l1, of_f(d1[p]), of_f(base[p]))); };
         const F zf = simd::clamp01(plane(0));
@@ -171,8 +145,7 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
         } else {
             rf = plane(2), gf = plane(3), bf = plane(4);
         }
-        const F k = F::set1(255.0f);
-        const I rgba = simd::pack_rgba8(simd::round_to_int(rf * k), simd::round_to_int(gf * k), simd::round_to_int(bf * k));
+        const I rgba = rgba8_lanes(rf, gf, bf);
         // Pixel addresses (a framebuffer has at most 2^28 pixels).
         const I at = (I::set1(bt.height - 1) - (of_i(y0) + ly)) * I::set1(bt.width) + of_i(x0) + lx;
         // Lanes with an earlier lane at the same pixel wait for it: rounds.

@@ -103,6 +103,13 @@ struct ShadeCounts {
     std::uint64_t fragments = 0, passed = 0;
 };
 
+// Colour lanes in [0, 1] as RGBA8 pixels (8-bit colour: round(c * 255));
+// the pack saturates, so no clamp to [0, 1] first.
+SCANRAST_LANE_INLINE simd::I rgba8_lanes(simd::F r, simd::F g, simd::F b) {
+    const simd::F k = simd::F::set1(255.0f);
+    return simd::pack_rgba8(simd::round_to_int(r * k), simd::round_to_int(g * k), simd::round_to_int(b * k));
+}
+
 // The colour of lanes at barycentrics l1, l2, packed to RGBA8.
 SCANRAST_LANE_INLINE simd::I colour_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
     using simd::F;
@@ -127,8 +134,7 @@ SCANRAST_LANE_INLINE simd::I colour_lanes(const LanePlanes& p, simd::F l1, simd:
             r = r * inv_q, g = g * inv_q, b = b * inv_q;
         }
     }
-    const F k = F::set1(255.0f);  // the pack saturates: no clamp to [0, 1] first
-    return simd::pack_rgba8(simd::round_to_int(r * k), simd::round_to_int(g * k), simd::round_to_int(b * k));
+    return rgba8_lanes(r, g, b);
 }
 
 SCANRAST_LANE_INLINE simd::F depth_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
@@ -139,6 +145,55 @@ SCANRAST_LANE_INLINE simd::F depth_lanes(const LanePlanes& p, simd::F l1, simd::
 // tile_width x tile_height pixels (rasterize_tiny).
 inline constexpr int tile_width = 4;
 inline constexpr int tile_height = simd::width / tile_width;  // 4 with AVX-512, 2 with AVX2
+
+// Edge functions of triangles in lanes, one counter-clockwise triangle per
+// lane (vertices x[k], y[k] in 1/256 pixel), as edge_function defines them:
+// edge i from vertex i + 1 to i + 2, its value at (ox, oy), the fill rule's
+// bias (0 for a left or bottom edge, else -1: inside is E + bias >= 0) and
+// its steps per pixel. Exact in 32 bits for boxes of a few pixels.
+struct LaneEdges {
+    simd::I at[3], bias[3], step_x[3], step_y[3];
+};
+
+SCANRAST_LANE_INLINE LaneEdges lane_edges(const simd::I (&x)[3], const simd::I (&y)[3], simd::I ox, simd::I oy) {
+    using simd::I;
+    using simd::M;
+    const I zero = I::set1(0);
+    LaneEdges e;
+    for (int i = 0; i < 3; ++i) {
+        const int a = (i + 1) % 3, b = (i + 2) % 3;
+        const I dx = x[b] - x[a], dy = y[b] - y[a];
+        e.at[i] = dx * (oy - y[a]) - dy * (ox - x[a]);
+        const M owns = ~(dy >= zero) | ((dy >= zero) & (zero >= dy) & ~(zero >= dx));
+        e.bias[i] = simd::as_int(simd::select(owns, simd::as_float(zero), simd::as_float(I::set1(-1))));
+        e.step_x[i] = zero - dy.shl<subpixel_bits>();
+        e.step_y[i] = dx.shl<subpixel_bits>();
+    }
+    return e;
+}
+
+// Which of the 4 x 4 pixels from each lane's (ox, oy) of lane_edges its
+// triangle covers: bit 4 py + px is pixel (ox + px, oy + py), counted only
+// within the lane's w x h pixels and in `lanes`.
+SCANRAST_LANE_INLINE simd::I tile_coverage(const LaneEdges& e, simd::I w, simd::I h, simd::M lanes) {
+    using simd::I;
+    using simd::M;
+    const I zero = I::set1(0);
+    I masks = zero, row[3];
+    for (int i = 0; i < 3; ++i) row[i] = e.at[i] + e.bias[i];
+    for (int py = 0; py < 4; ++py) {
+        const M rows = lanes & (h >= I::set1(py + 1));
+        I e0 = row[0], e1 = row[1], e2 = row[2];
+        for (int px = 0; px < 4; ++px) {
+            const M cover = rows & (w >= I::set1(px + 1)) & ((e0 | e1 | e2) >= zero);
+            masks = masks | simd::as_int(simd::select(cover, simd::as_float(I::set1(1 << (4 * py + px))),
+                                                      simd::as_float(zero)));
+            e0 = e0 + e.step_x[0], e1 = e1 + e.step_x[1], e2 = e2 + e.step_x[2];
+        }
+        for (int i = 0; i < 3; ++i) row[i] = row[i] + e.step_y[i];
+    }
+    return masks;
+}
 
 // Shades the lanes whose first pixel is x of row `row` (memory row), side
 // by side, given coverage `cover` and barycentrics l1, l2.
@@ -209,9 +264,7 @@ SCANRAST_LANE_INLINE void tiny_tile(const PackedVertex& v0, const PackedVertex& 
         g = plane_lanes(l1, l2, v0.g, v1.g, v2.g);
         b = plane_lanes(l1, l2, v0.b, v1.b, v2.b);
     }
-    const F k = F::set1(255.0f);
-    simd::pack_rgba8(simd::round_to_int(r * k), simd::round_to_int(g * k), simd::round_to_int(b * k))
-        .store_rows(bt.colour + at, up, pass);
+    rgba8_lanes(r, g, b).store_rows(bt.colour + at, up, pass);
 }
 
 // A tiny triangle, its box in this band at most 2 x 2 tiles, straight from
@@ -242,26 +295,21 @@ SCANRAST_LANE_INLINE bool rasterize_tiny(const PackedVertex& v0, const PackedVer
         const int h = std::min((ymax >> subpixel_bits) + 1, bt.clip.y1) - y0;
         if (w > 2 * tile_width || h > 2 * tile_height) return false;
         if (w <= 0 || h <= 0) return true;  // no pixel centre of this band
-        // Edge function i, from vertex i + 1 to i + 2 (edge_function), at
-        // the first tile's pixels: E = -dy (X - xa) + dx (Y - ya), stepping
-        // by -256 dy per pixel in x and 256 dx per pixel in y. The box's
-        // first pixel lies within the vertices' extent (at most 64 pixels)
-        // and the tiles at most 7 pixels beyond it, so every product is
-        // below 2^29.
+        // Edge function i, from vertex i + 1 to i + 2, at the first tile's
+        // pixels. The box's first pixel lies within the vertices' extent (at
+        // most 64 pixels) and the tiles at most 7 pixels beyond it, so every
+        // edge value there is below 2^29 in magnitude.
         const PackedVertex* v[3] = {&v0, &v1, &v2};
         static_assert(tile_width == 4);
         const I lx = I::ramp() & I::set1(tile_width - 1), ly = I::ramp().shr<2>();
-        const std::int32_t ox = x0 * one, oy = y0 * one;
         I e[3], threshold[3];
         std::int32_t step_x[3], step_y[3];
         for (int i = 0; i < 3; ++i) {
             const PackedVertex &a = *v[(i + 1) % 3], &b = *v[(i + 2) % 3];
-            const std::int32_t dx = b.x - a.x, dy = b.y - a.y;
-            step_x[i] = -dy * one, step_y[i] = dx * one;
-            e[i] = I::set1(dx * (oy - a.y) - dy * (ox - a.x)) + I::set1(step_x[i]) * lx + I::set1(step_y[i]) * ly;
-            // The fill rule: a pixel centre on the edge is inside only for a left or bottom edge.
-            const bool owns_ties = dy < 0 || (dy == 0 && dx > 0);
-            threshold[i] = I::set1(owns_ties ? 0 : 1);
+            const EdgeFunction f = edge_function(a.x, a.y, b.x, b.y);
+            step_x[i] = std::int32_t(f.a), step_y[i] = std::int32_t(f.b);
+            e[i] = I::set1(std::int32_t(f(x0, y0))) + I::set1(step_x[i]) * lx + I::set1(step_y[i]) * ly;
+            threshold[i] = I::set1(std::int32_t(-f.bias));  // inside: E + bias >= 0
         }
         if (w <= tile_width && h <= tile_height) {  // one tile: most tiny triangles
             tiny_tile<Func>(v0, v1, v2, s, provoking, bt, x0, y0, w, h, e, threshold, counts);
