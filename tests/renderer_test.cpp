@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <scanrast/scanrast.hpp>
 
 namespace {
@@ -200,6 +202,63 @@ TEST_CASE("the image is bit-identical for 1, 2, 3 and 8 threads") {
     }
 }
 
+TEST_CASE("large draws: vertices lit as their triangles reach them, in any index order") {
+    // A draw of more vertices than one task lights and bins is lit chunk by
+    // chunk by the binning tasks that index each chunk first. Scrambled
+    // vertex labels and triangle order make every task reach across the
+    // whole mesh; a near plane through the sphere and a few NaN vertices
+    // put outcodes in some chunks only.
+    const unsigned seed = 20261217;
+    std::mt19937 rng(seed);
+    for (const bool scrambled : {false, true}) {
+        for (const scanrast::Shading shading : {scanrast::Shading::gouraud, scanrast::Shading::phong}) {
+            CAPTURE(seed);
+            CAPTURE(scrambled);
+            CAPTURE(int(shading));
+            scanrast::Mesh m = scanrast::uv_sphere(96, 192);
+            REQUIRE(m.positions.size() > scanrast::detail::small_draw_vertices);
+            if (scrambled) {
+                std::vector<std::uint32_t> label(m.positions.size());
+                for (std::uint32_t i = 0; i < label.size(); ++i) label[i] = i;
+                std::shuffle(label.begin(), label.end(), rng);
+                scanrast::Mesh s = m;
+                for (std::size_t i = 0; i < label.size(); ++i) {
+                    s.positions[label[i]] = m.positions[i];
+                    s.normals[label[i]] = m.normals[i];
+                }
+                std::vector<std::size_t> order(m.triangle_count());
+                for (std::size_t t = 0; t < order.size(); ++t) order[t] = t;
+                std::shuffle(order.begin(), order.end(), rng);
+                for (std::size_t t = 0; t < order.size(); ++t)
+                    for (int k = 0; k < 3; ++k) s.indices[3 * t + std::size_t(k)] = label[m.indices[3 * order[t] + std::size_t(k)]];
+                m = std::move(s);
+            }
+            for (const std::size_t i : {std::size_t(5), std::size_t(9000), m.positions.size() - 7})
+                m.positions[i].x = std::nanf("");
+            scanrast::Pipeline p;
+            p.view = glm::lookAt(glm::vec3(0.3f, 0.2f, 1.6f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+            p.projection = glm::perspective(glm::radians(70.0f), 1.5f, 0.7f, 10.0f);  // the near plane cuts the sphere
+            p.lights = {scanrast::point_light({1.0f, 2.0f, 3.0f}, {1.0f, 1.0f, 1.0f})};
+            p.options.shading = shading;
+            Framebuffer first(192, 128);
+            for (const int threads : {1, 2, 3, 8}) {
+                CAPTURE(threads);
+                p.options.threads = threads;
+                const scanrast::Stats rs = check_fast_matches_reference(m, p, 192, 128, 1.0f);
+                CHECK(rs.clipped > 10);
+                CHECK(rs.dropped_non_finite >= 3);
+                CHECK(rs.rasterized > 1000);
+                Framebuffer fb(192, 128);
+                scanrast::draw(fb, m, p);
+                if (threads == 1)
+                    first = fb;
+                else
+                    CHECK(same_pixels(fb, first));
+            }
+        }
+    }
+}
+
 TEST_CASE("simd::pow holds its stated error bound") {
     namespace simd = scanrast::detail::simd;
     std::mt19937 rng(7);
@@ -321,6 +380,23 @@ TEST_CASE("Renderer: bad input is refused before anything is drawn") {
     CHECK_THROWS_AS(r.flush(fb), scanrast::error);
     CHECK(same_pixels(fb, before));
     CHECK(r.flush(fb).triangles_in == 0);
+    // A large draw (lit chunk by chunk as binning reaches it): one chunk of
+    // triangles all out of range, a later one with one bad index; the first
+    // bad index is named.
+    scanrast::Mesh big = scanrast::uv_sphere(96, 192);
+    REQUIRE(big.positions.size() > scanrast::detail::small_draw_vertices);
+    const std::size_t from = 3 * scanrast::detail::triangle_chunk, to = 6 * scanrast::detail::triangle_chunk;
+    REQUIRE(big.indices.size() > to + 3);
+    for (std::size_t k = from; k < to; ++k) big.indices[k] = std::uint32_t(big.positions.size() + k);
+    big.indices[to + 1] = 4000000000u;
+    for (const int threads : {1, 2}) {
+        scanrast::Renderer rt(threads);
+        rt.draw(big, scanrast::Pipeline{});
+        const std::string first = "mesh index " + std::to_string(big.positions.size() + from) + " at position " +
+                                  std::to_string(from);
+        CHECK_THROWS_WITH_AS(rt.flush(fb), doctest::Contains(first.c_str()), scanrast::error);
+        CHECK(same_pixels(fb, before));
+    }
 }
 
 TEST_CASE("per-pixel Phong in lanes matches the reference's per-fragment lighting") {

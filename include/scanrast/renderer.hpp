@@ -5,11 +5,12 @@
 //   draw(mesh, pipeline)  queues a draw (checked at once, as draw() checks)
 //   clear(colour, depth)  queues a clear
 //   flush(framebuffer)    runs them all:
-//     1. vertex stage in batches of simd::width vertices (threads share the batches)
-//     2. assembly, cull & clip and the facing test per chunk of triangles,
-//        each chunk binning its triangles into bands of rows (a small draw
-//        is lit and binned by one task, while its vertices are in cache)
-//     3. per band (one thread each, any order): the clear, then every
+//     1. geometry, one task per small draw or per chunk of triangles of a
+//        large one: the vertex stage in batches of simd::width vertices for
+//        the vertices the task's triangles index (each vertex chunk lit once,
+//        by the first task to reach it), then, while those are in cache,
+//        assembly, cull & clip, the facing test and binning into bands of rows
+//     2. per band (one thread each, any order): the clear, then every
 //        triangle of every chunk in submission order
 //
 // Each pixel is written by one band, in submission order, from values that
@@ -18,6 +19,7 @@
 // pixel; colour agrees within 1/255 and depth within 1e-6.
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <chrono>
 #include <cstdint>
@@ -45,7 +47,7 @@ namespace scanrast {
 namespace detail {
 
 inline constexpr int band_rows = 32;                 // rows of one band: its colour and depth stay in L2
-inline constexpr std::size_t vertex_chunk = 4096;   // vertices per task (a multiple of every simd width)
+inline constexpr std::size_t vertex_chunk = 1024;   // vertices a task lights at once (a multiple of every simd width)
 inline constexpr std::size_t triangle_chunk = 8192;  // triangles per binning task
 inline constexpr std::size_t small_draw_vertices = 16384;  // a draw lit and binned by one task
 inline constexpr std::size_t prefetch_distance = 8;  // triangles of a band between a prefetch and its use
@@ -58,6 +60,23 @@ inline void prefetch(const void* p) noexcept {
 #endif
 }
 
+// Which vertex chunks of a large draw are lit: 0 not yet, 1 being lit by
+// some task, 2 lit, its outcodes' or in `code`.
+struct LitChunks {
+    std::unique_ptr<std::atomic<std::uint32_t>[]> state;
+    std::unique_ptr<std::uint32_t[]> code;
+    std::size_t capacity = 0;
+    void reset(std::size_t vertices) {
+        const std::size_t n = (vertices + vertex_chunk - 1) / vertex_chunk;
+        if (n > capacity) {
+            state = std::make_unique<std::atomic<std::uint32_t>[]>(n);
+            code = std::make_unique<std::uint32_t[]>(n);
+            capacity = n;
+        }
+        for (std::size_t i = 0; i < n; ++i) state[i].store(0, std::memory_order_relaxed);
+    }
+};
+
 struct FastDraw {
     const Mesh* mesh = nullptr;
     VertexUniforms uniforms;
@@ -65,7 +84,7 @@ struct FastDraw {
     CullMode cull = CullMode::back;
     FrontFace front_face = FrontFace::ccw;
     VertexArrays vertices;
-    std::uint32_t any_code = 0;  // the or of the vertices' outcodes (0: no vertex needs clipping or dropping)
+    LitChunks lit;  // a large draw's vertex chunks
 };
 
 // One binned triangle in 16 bytes: its vertices, counter-clockwise, in the
@@ -247,7 +266,9 @@ inline std::uint32_t covers_no_pixel(simd::I xa, simd::I ya, simd::I xb, simd::I
     return (small & (zero >= masks)).bits();
 }
 
-inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
+// Bins triangles [c.begin, c.end) of the chunk's draw; `any_code`: the or
+// of the outcodes of every vertex they index (0: none needs clipping).
+inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uint32_t any_code) {
     const FastDraw& d = *c.draw;
     const VertexArrays& va = d.vertices;
     const PackedVertex* vp = va.v.data();
@@ -327,7 +348,7 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
             xa.store(x[0]), xb.store(x[1]), xc.store(x[2]);
             ya.store(y[0]), yb.store(y[1]), yc.store(y[2]);
             // The outcodes only when some vertex of the draw has one.
-            const I code = d.any_code == 0 ? zero
+            const I code = any_code == 0 ? zero
                                            : I::gather(words + 7, ka) | I::gather(words + 7, kb) | I::gather(words + 7, kc);
             const std::uint32_t special = (code >= I::set1(1)).bits();
             std::uint32_t pos = 0, neg = 0;
@@ -388,14 +409,47 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands) {
     c.stats.rasterized += rasterized;
 }
 
+// Lights the vertex chunks of a large draw that triangles [begin, end)
+// index and no task has claimed, then waits for those other tasks are
+// lighting; returns the or of their outcodes. Two tasks over the same
+// chunks share them out, whatever order the indices come in.
+inline std::uint32_t light_indexed(FastDraw& d, std::size_t begin, std::size_t end) {
+    const std::uint32_t* idx = d.mesh->indices.data();
+    const std::size_t n = d.mesh->positions.size();
+    std::uint32_t lo = UINT32_MAX, hi = 0;
+    for (std::size_t k = 3 * begin; k < 3 * end; ++k) {
+        lo = std::min(lo, idx[k]);
+        hi = std::max(hi, idx[k]);
+    }
+    if (lo >= n) return 0;  // binning stops at the first triangle, its index out of range
+    const std::size_t c0 = lo / vertex_chunk, c1 = std::min<std::size_t>(hi, n - 1) / vertex_chunk;
+    for (std::size_t c = c0; c <= c1; ++c) {
+        std::uint32_t unlit = 0;
+        if (d.lit.state[c].load(std::memory_order_relaxed) == 0 &&
+            d.lit.state[c].compare_exchange_strong(unlit, 1, std::memory_order_acquire)) {
+            d.lit.code[c] = fast_vertex_stage(*d.mesh, d.uniforms, c * vertex_chunk, std::min(n, (c + 1) * vertex_chunk),
+                                              d.vertices);
+            d.lit.state[c].store(2, std::memory_order_release);
+        }
+    }
+    std::uint32_t code = 0;
+    for (std::size_t c = c0; c <= c1; ++c) {
+        for (int spins = 0; d.lit.state[c].load(std::memory_order_acquire) != 2; ++spins)
+            if (spins < 4096)
+                spin_pause();
+            else
+                std::this_thread::yield();  // more threads than cores: let the one lighting it run
+        code |= d.lit.code[c];
+    }
+    return code;
+}
 
 }  // namespace detail
 
-// Where the last flush() spent its time (wall clock, milliseconds). Small
-// draws are binned in the vertex stage's tasks: their binning counts in
-// vertex_ms.
+// Where the last flush() spent its time (wall clock, milliseconds): the
+// vertex stage and binning (one stage, see above), and the bands.
 struct FlushTimings {
-    double vertex_ms = 0, bin_ms = 0, raster_ms = 0;
+    double geometry_ms = 0, raster_ms = 0;
 };
 
 // Reusable state of the fast path: worker threads and scratch memory, kept
@@ -498,46 +552,39 @@ public:
         }
         first_chunk[draws_used_] = nchunks;
         const auto t0 = std::chrono::steady_clock::now();
-        // 1. Vertex stage. A small draw is one task that also bins its
-        // triangles, while its vertices are still in this core's cache; a
-        // large one is split into vertex chunks here and binned in step 2.
-        struct VertexTask {
-            std::size_t draw, begin, end;
-            bool bin;
+        // 1. Vertex stage and binning, one task per small draw (lit, then
+        // binned while its vertices are in this core's cache) or per triangle
+        // chunk of a large draw: the chunk lights the vertex chunks its
+        // indices reach that no task has lit yet, then bins its triangles
+        // from the cache. A vertex chunk is lit by one task, whichever claims
+        // it first; the others wait for it.
+        struct GeometryTask {
+            std::size_t draw, chunk;  // chunk: SIZE_MAX for a small draw's task
         };
-        const auto small_draw = [&](std::size_t i) {
-            return draws_[i]->mesh->positions.size() <= detail::small_draw_vertices;
-        };
-        std::vector<VertexTask> vtasks;
+        std::vector<GeometryTask> tasks;
         for (std::size_t i = 0; i < draws_used_; ++i) {
-            const std::size_t n = draws_[i]->mesh->positions.size();
-            if (small_draw(i))
-                vtasks.push_back({i, 0, n, true});
-            else
-                for (std::size_t b = 0; b < n; b += detail::vertex_chunk)
-                    vtasks.push_back({i, b, std::min(b + detail::vertex_chunk, n), false});
+            detail::FastDraw& d = *draws_[i];
+            const std::size_t n = d.mesh->positions.size();
+            if (n <= detail::small_draw_vertices) {
+                tasks.push_back({i, SIZE_MAX});
+                continue;
+            }
+            d.lit.reset(n);
+            for (std::size_t c = first_chunk[i]; c < first_chunk[i + 1]; ++c) tasks.push_back({i, c});
         }
-        std::vector<std::uint32_t> vcodes(vtasks.size());
-        for (std::size_t i = 0; i < draws_used_; ++i) draws_[i]->any_code = 0;
-        pool_.parallel_for(vtasks.size(), [&](std::size_t k) {
-            const VertexTask& task = vtasks[k];
+        pool_.parallel_for(tasks.size(), [&](std::size_t k) {
+            const GeometryTask& task = tasks[k];
             detail::FastDraw& d = *draws_[task.draw];
-            vcodes[k] = detail::fast_vertex_stage(*d.mesh, d.uniforms, task.begin, task.end, d.vertices);
-            if (!task.bin) return;
-            d.any_code = vcodes[k];  // the whole draw's: this task is its only one
-            for (std::size_t c = first_chunk[task.draw]; c < first_chunk[task.draw + 1]; ++c)
-                detail::bin_chunk(chunks_[c], chunk_scissor_[c], bands);
+            if (task.chunk == SIZE_MAX) {
+                const std::uint32_t code = detail::fast_vertex_stage(*d.mesh, d.uniforms, 0, d.mesh->positions.size(), d.vertices);
+                for (std::size_t c = first_chunk[task.draw]; c < first_chunk[task.draw + 1]; ++c)
+                    detail::bin_chunk(chunks_[c], chunk_scissor_[c], bands, code);
+                return;
+            }
+            detail::TriChunk& ch = chunks_[task.chunk];
+            const std::uint32_t code = detail::light_indexed(d, ch.begin, ch.end);
+            detail::bin_chunk(ch, chunk_scissor_[task.chunk], bands, code);
         });
-        for (std::size_t k = 0; k < vtasks.size(); ++k)
-            if (!vtasks[k].bin) draws_[vtasks[k].draw]->any_code |= vcodes[k];
-        const auto t1 = std::chrono::steady_clock::now();
-        // 2. Assembly, cull & clip, binning of the large draws.
-        std::vector<std::size_t> bin_tasks;
-        for (std::size_t i = 0; i < draws_used_; ++i)
-            if (!small_draw(i))
-                for (std::size_t c = first_chunk[i]; c < first_chunk[i + 1]; ++c) bin_tasks.push_back(c);
-        pool_.parallel_for(bin_tasks.size(),
-                           [&](std::size_t k) { detail::bin_chunk(chunks_[bin_tasks[k]], chunk_scissor_[bin_tasks[k]], bands); });
         for (std::size_t c = 0; c < nchunks; ++c)
             if (chunks_[c].bad_index != SIZE_MAX) {
                 const Mesh& m = *chunks_[c].draw->mesh;
@@ -545,8 +592,8 @@ public:
                 has_clear_ = pending_clear_after_draws_ = false;
                 throw index_error(m.indices[chunks_[c].bad_index], chunks_[c].bad_index, m.positions.size());
             }
-        const auto t2 = std::chrono::steady_clock::now();
-        // 3. Bands.
+        const auto t1 = std::chrono::steady_clock::now();
+        // 2. Bands.
         std::vector<detail::ShadeCounts> band_counts(static_cast<std::size_t>(bands));
         std::uint32_t* colour = reinterpret_cast<std::uint32_t*>(fb.colour_pixels().data());
         float* depth = fb.depth_values().data();
@@ -643,9 +690,9 @@ public:
             }
             band_counts[b] = counts;
         });
-        const auto t3 = std::chrono::steady_clock::now();
+        const auto t2 = std::chrono::steady_clock::now();
         const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
-        timings_ = {ms(t1 - t0), ms(t2 - t1), ms(t3 - t2)};
+        timings_ = {ms(t1 - t0), ms(t2 - t1)};
         Stats total;
         for (std::size_t c = 0; c < nchunks; ++c) total += chunks_[c].stats;
         for (const detail::ShadeCounts& n : band_counts) {

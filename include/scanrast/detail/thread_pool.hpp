@@ -3,8 +3,14 @@
 // f(0) .. f(n - 1), each index once, on the workers and the calling thread,
 // and returns when all are done. Which thread runs which index does not
 // matter to the results: every task writes only its own outputs.
+//
+// A flush is three parallel_for calls back to back. A worker that has just
+// finished one waits for the next by spinning for a while before it sleeps:
+// waking a sleeping thread costs tens of microseconds (more in a virtual
+// machine), which is a tenth of a stage of a small frame.
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
@@ -12,18 +18,33 @@
 #include <thread>
 #include <vector>
 
+#if defined(__x86_64__) || defined(__i386__) || defined(_M_X64)
+#include <immintrin.h>
+#endif
+
 namespace scanrast::detail {
+
+inline void spin_pause() noexcept {
+#if defined(__x86_64__) || defined(__i386__) || defined(_M_X64)
+    _mm_pause();
+#endif
+}
 
 class ThreadPool {
 public:
+    // How long an idle worker spins before it sleeps.
+    static constexpr std::chrono::microseconds spin_time{200};
+
     // `threads` in all, the caller's included (so 1 starts no worker).
     explicit ThreadPool(int threads) {
+        // More workers than hardware threads would spin while others wait for a core.
+        spin_ = threads <= int(std::max(1u, std::thread::hardware_concurrency()));
         for (int i = 1; i < threads; ++i) workers_.emplace_back([this] { work(); });
     }
     ~ThreadPool() {
         {
             std::lock_guard<std::mutex> lock(mutex_);
-            stop_ = true;
+            stop_.store(true);
         }
         wake_.notify_all();
         for (std::thread& t : workers_) t.join();
@@ -41,18 +62,26 @@ public:
             return;
         }
         std::function<void(std::size_t)> task = [&f](std::size_t i) { f(i); };
+        task_ = &task;
+        count_ = n;
+        next_.store(0, std::memory_order_relaxed);
+        pending_.store(workers_.size(), std::memory_order_relaxed);
         {
+            // Under the lock, so that a worker about to sleep sees either the
+            // new generation or the notification.
             std::lock_guard<std::mutex> lock(mutex_);
-            task_ = &task;
-            count_ = n;
-            next_.store(0);
-            pending_ = workers_.size();
-            ++generation_;
+            generation_.fetch_add(1, std::memory_order_release);
         }
         wake_.notify_all();
         run(task, n);
-        std::unique_lock<std::mutex> lock(mutex_);
-        done_.wait(lock, [this] { return pending_ == 0; });
+        // The workers are finishing their last tasks: spin, then sleep.
+        const auto until = std::chrono::steady_clock::now() + spin_time;
+        while (spin_ && pending_.load(std::memory_order_acquire) != 0 && std::chrono::steady_clock::now() < until)
+            for (int k = 0; k < 64; ++k) spin_pause();
+        if (pending_.load(std::memory_order_acquire) != 0) {
+            std::unique_lock<std::mutex> lock(mutex_);
+            done_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
+        }
         task_ = nullptr;
     }
 
@@ -63,20 +92,20 @@ private:
     void work() {
         std::size_t seen = 0;
         for (;;) {
-            const std::function<void(std::size_t)>* task;
-            std::size_t n;
-            {
+            const auto until = std::chrono::steady_clock::now() + spin_time;
+            while (spin_ && generation_.load(std::memory_order_acquire) == seen && !stop_.load() &&
+                   std::chrono::steady_clock::now() < until)
+                for (int k = 0; k < 64; ++k) spin_pause();
+            if (generation_.load(std::memory_order_acquire) == seen) {
                 std::unique_lock<std::mutex> lock(mutex_);
-                wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-                if (stop_) return;
-                seen = generation_;
-                task = task_;
-                n = count_;
+                wake_.wait(lock, [&] { return stop_.load() || generation_.load(std::memory_order_acquire) != seen; });
             }
-            run(*task, n);
-            {
-                std::lock_guard<std::mutex> lock(mutex_);
-                if (--pending_ == 0) done_.notify_one();
+            if (stop_.load()) return;
+            seen = generation_.load(std::memory_order_acquire);
+            run(*task_, count_);
+            if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+                std::lock_guard<std::mutex> lock(mutex_);  // the caller may be about to sleep
+                done_.notify_one();
             }
         }
     }
@@ -84,10 +113,13 @@ private:
     std::vector<std::thread> workers_;
     std::mutex mutex_;
     std::condition_variable wake_, done_;
+    // Written by parallel_for before the generation is published, read by
+    // workers after they see it.
     const std::function<void(std::size_t)>* task_ = nullptr;
-    std::size_t count_ = 0, pending_ = 0, generation_ = 0;
-    std::atomic<std::size_t> next_{0};
-    bool stop_ = false;
+    std::size_t count_ = 0;
+    std::atomic<std::size_t> generation_{0}, pending_{0}, next_{0};
+    std::atomic<bool> stop_{false};
+    bool spin_ = true;
 };
 
 }  // namespace scanrast::detail
