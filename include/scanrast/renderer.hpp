@@ -87,24 +87,33 @@ struct FastDraw {
     LitChunks lit;  // a large draw's vertex chunks
 };
 
-// One binned triangle in 16 bytes: its vertices, counter-clockwise, in the
-// draw's vertex arrays or the chunk's pool (or, for a folded polygon, the
-// index of its FoldedPolygon in v[0]), and which of the three flat shading
-// takes its colour from.
+// One binned triangle: its vertices, counter-clockwise, in the draw's
+// vertex arrays or the chunk's pool (or, for a folded polygon, the index of
+// its FoldedPolygon in v[0]), and which of the three flat shading takes its
+// colour from.
 struct TriRecord {
     std::uint32_t v[3];
-    std::uint32_t flags;  // kind | provoking slot << 2 | record_tiny, record_wide, record_tall
+    std::uint32_t flags;  // kind | provoking slot << 2 | record_tiny, record_wide, record_tall (8 bits)
 };
 inline constexpr std::uint32_t record_mesh = 0, record_pool = 1, record_folded = 2;
 // A mesh triangle whose box is at most 8 x 8 pixels (the group rasterizer
 // takes it), wider than 4, taller than 4 (it takes 2 or 4 lanes).
 inline constexpr std::uint32_t record_tiny = 1u << 4, record_wide = 1u << 5, record_tall = 1u << 6;
 
+// A band's bin holds one 32-bit entry per triangle, at << 8 | flags (a
+// TriRecord's). A mesh triangle needs no record: `at` is its place in the
+// chunk, and the band reads its vertices from the mesh's indices, in the
+// order its provoking slot tells (2: counter-clockwise as given, 1: the
+// second and third swapped). That halves what binning writes and the bands
+// read for a dense mesh. Clipped triangles and folded polygons have a
+// record: `at` is its index in `records`.
+static_assert(triangle_chunk < (std::size_t(1) << 24));
+
 struct TriChunk {
     const FastDraw* draw = nullptr;
     std::size_t begin = 0, end = 0;  // triangles of draw->mesh
-    std::vector<TriRecord> records;
-    std::vector<std::vector<std::uint32_t>> bins;  // per band: indices into records
+    std::vector<TriRecord> records;                // clipped and folded triangles
+    std::vector<std::vector<std::uint32_t>> bins;  // per band: entries
     VertexArrays pool;                             // vertices made by clipping
     std::vector<FoldedPolygon> folds;              // clipped polygons snapping folded (records with no source)
     Stats stats;
@@ -119,45 +128,49 @@ inline void push_vertex(VertexArrays& a, std::int64_t x, std::int64_t y, float z
                          c.eye_normal.z});
 }
 
-// Adds a record to the chunk and to the bins of the bands its pixel rows [box.y0, box.y1) meet.
-inline void add_record(TriChunk& c, const TriRecord& rec, const PixelRect& box, int bands) {
-    const auto r = std::uint32_t(c.records.size());
-    c.records.push_back(rec);
+// Adds an entry to the bins of the bands its pixel rows [box.y0, box.y1) meet.
+inline void add_entry(TriChunk& c, std::uint32_t entry, const PixelRect& box, int bands) {
     // The box lies in the framebuffer: its rows are not negative.
     const int b0 = int(unsigned(box.y0) / band_rows), b1 = std::min(bands - 1, int(unsigned(box.y1 - 1) / band_rows));
-    for (int b = b0; b <= b1; ++b) c.bins[std::size_t(b)].push_back(r);
+    for (int b = b0; b <= b1; ++b) c.bins[std::size_t(b)].push_back(entry);
 }
 
-// Binning of a visible triangle (its facing settled, ccw its winding) into
-// the bands its bounding box meets.
+inline void add_record(TriChunk& c, const TriRecord& rec, const PixelRect& box, int bands) {
+    add_entry(c, std::uint32_t(c.records.size()) << 8 | rec.flags, box, bands);
+    c.records.push_back(rec);
+}
+
+// The triangle of a bin entry.
+inline TriRecord binned(const TriChunk& c, const std::uint32_t* indices, std::uint32_t entry) {
+    const std::uint32_t flags = entry & 0xffu, at = entry >> 8;
+    if ((flags & 3u) != record_mesh) return c.records[at];
+    const std::uint32_t* i = indices + 3 * (c.begin + at);
+    const bool ccw = (flags >> 2 & 3u) == 2;
+    return {{i[0], ccw ? i[1] : i[2], ccw ? i[2] : i[1]}, flags};
+}
+
 // `pixels`: the pixel centres within [min, max] of the snapped vertices,
 // (min + 255) >> 8 to (max >> 8) + 1 (x >> 8 is floor(x / 256)).
-inline void bin_box(TriChunk& c, const PixelRect& scissor, const VertexArrays& src, const PixelRect& pixels,
-                    std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, bool ccw, std::uint32_t provoking,
-                    int bands) {
-    const PixelRect box = intersect(pixels, scissor);
-    if (box.empty()) return;
-    const std::uint32_t v[3] = {i0, ccw ? i1 : i2, ccw ? i2 : i1};
-    const std::uint32_t slot = provoking == v[0] ? 0u : provoking == v[1] ? 1u : 2u;
-    const bool mesh = &src != &c.pool;
-    const int w = pixels.x1 - pixels.x0, h = pixels.y1 - pixels.y0;
-    const std::uint32_t size = !mesh || w > 8 || h > 8 ? 0u
-                                                     : record_tiny | (w > 4 ? record_wide : 0u) | (h > 4 ? record_tall : 0u);
-    add_record(c, {{v[0], v[1], v[2]}, (mesh ? record_mesh : record_pool) | slot << 2 | size}, box, bands);
-}
-
-inline void bin_visible(TriChunk& c, const PixelRect& scissor, const VertexArrays& src, std::uint32_t i0,
-                        std::uint32_t i1, std::uint32_t i2, bool ccw, std::uint32_t provoking, int bands) {
-    const PackedVertex &v0 = src.v[i0], &v1 = src.v[i1], &v2 = src.v[i2];
+inline PixelRect pixel_box(const PackedVertex& v0, const PackedVertex& v1, const PackedVertex& v2) noexcept {
     const std::int32_t xmin = std::min(v0.x, std::min(v1.x, v2.x)), xmax = std::max(v0.x, std::max(v1.x, v2.x));
     const std::int32_t ymin = std::min(v0.y, std::min(v1.y, v2.y)), ymax = std::max(v0.y, std::max(v1.y, v2.y));
-    bin_box(c, scissor, src,
-            {(xmin + 255) >> subpixel_bits, (ymin + 255) >> subpixel_bits, (xmax >> subpixel_bits) + 1,
-             (ymax >> subpixel_bits) + 1},
-            i0, i1, i2, ccw, provoking, bands);
+    return {(xmin + 255) >> subpixel_bits, (ymin + 255) >> subpixel_bits, (xmax >> subpixel_bits) + 1,
+            (ymax >> subpixel_bits) + 1};
 }
 
-// Facing, zero area and binning of one triangle, as setup_triangle decides them.
+// Binning of a visible mesh triangle (its facing settled, ccw its winding,
+// `at` its place in the chunk, its third vertex provoking) into the bands
+// its pixel box meets.
+inline void bin_mesh_triangle(TriChunk& c, const PixelRect& scissor, const PixelRect& pixels, std::size_t at, bool ccw,
+                              int bands) {
+    const PixelRect box = intersect(pixels, scissor);
+    if (box.empty()) return;
+    const int w = pixels.x1 - pixels.x0, h = pixels.y1 - pixels.y0;
+    const std::uint32_t size = w > 8 || h > 8 ? 0u : record_tiny | (w > 4 ? record_wide : 0u) | (h > 4 ? record_tall : 0u);
+    add_entry(c, std::uint32_t(at) << 8 | record_mesh | (ccw ? 2u : 1u) << 2 | size, box, bands);
+}
+
+// Facing, zero area and binning of one triangle of the chunk's pool, as setup_triangle decides them.
 inline SetupStatus bin_triangle(TriChunk& c, const PixelRect& scissor, const VertexArrays& src, std::uint32_t i0,
                                 std::uint32_t i1, std::uint32_t i2, std::uint32_t provoking, int bands) {
     const PackedVertex &v0 = src.v[i0], &v1 = src.v[i1], &v2 = src.v[i2];
@@ -168,7 +181,11 @@ inline SetupStatus bin_triangle(TriChunk& c, const PixelRect& scissor, const Ver
     const bool front = (c.draw->front_face == FrontFace::ccw) == ccw;
     if ((c.draw->cull == CullMode::back && !front) || (c.draw->cull == CullMode::front && front))
         return SetupStatus::culled;
-    bin_visible(c, scissor, src, i0, i1, i2, ccw, provoking, bands);
+    const PixelRect box = intersect(pixel_box(v0, v1, v2), scissor);
+    if (box.empty()) return SetupStatus::visible;
+    const std::uint32_t v[3] = {i0, ccw ? i1 : i2, ccw ? i2 : i1};
+    const std::uint32_t slot = provoking == v[0] ? 0u : provoking == v[1] ? 1u : 2u;
+    add_record(c, {{v[0], v[1], v[2]}, record_pool | slot << 2}, box, bands);
     return SetupStatus::visible;
 }
 
@@ -317,7 +334,7 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
             ++culled;
             return true;
         }
-        bin_visible(c, scissor, va, i[0], i[1], i[2], area > 0, i[2], bands);  // its facing is settled
+        bin_mesh_triangle(c, scissor, pixel_box(v0, v1, v2), t - c.begin, area > 0, bands);  // its facing is settled
         ++rasterized;
         return true;
     };
@@ -379,7 +396,7 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
             culled += unsigned(std::popcount(nonzero & ~visible));
             rasterized += unsigned(std::popcount(visible));
             std::uint32_t uncovered = 0;
-            if (visible != 0) {  // the pixel box of each (as bin_visible)
+            if (visible != 0) {  // the pixel box of each (as pixel_box)
                 const I round_up = I::set1(std::int32_t(subpixel_one - 1)), one_px = I::set1(1);
                 const I x0 = (simd::min(xa, simd::min(xb, xc)) + round_up).shr<subpixel_bits>();
                 const I y0 = (simd::min(ya, simd::min(yb, yc)) + round_up).shr<subpixel_bits>();
@@ -393,9 +410,8 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
                 if (special >> k & 1u)
                     one(t + std::size_t(k));  // its indices are in range
                 else
-                    bin_box(c, scissor, va, {box[0][k], box[1][k], box[2][k], box[3][k]}, std::uint32_t(vi[0][k]),
-                            std::uint32_t(vi[1][k]), std::uint32_t(vi[2][k]), (pos >> k & 1u) != 0,
-                            std::uint32_t(vi[2][k]), bands);
+                    bin_mesh_triangle(c, scissor, {box[0][k], box[1][k], box[2][k], box[3][k]}, t + std::size_t(k) - c.begin,
+                                      (pos >> k & 1u) != 0, bands);
             }
         }
     }
@@ -622,26 +638,29 @@ public:
                 const detail::VertexUniforms* lit = draw.uniforms.per_pixel ? &draw.uniforms : nullptr;
                 const std::vector<std::uint32_t>& bin = ch.bins[b];
                 const detail::PackedVertex* mesh_vertices = draw.vertices.v.data();
+                const std::uint32_t* indices = draw.mesh->indices.data();
                 for (std::size_t i = 0; i < bin.size(); ++i) {
                     // The vertices of a triangle a few ahead are fetched while this one is drawn:
                     // the band reads them in an order the hardware cannot guess.
                     if (i + detail::prefetch_distance < bin.size()) {
-                        const detail::TriRecord& ahead = ch.records[bin[i + detail::prefetch_distance]];
-                        if ((ahead.flags & 3u) == detail::record_mesh)
-                            for (int k = 0; k < 3; ++k) detail::prefetch(mesh_vertices + ahead.v[k]);
+                        const std::uint32_t ahead = bin[i + detail::prefetch_distance];
+                        if ((ahead & 3u) == detail::record_mesh) {
+                            const std::uint32_t* v = indices + 3 * (ch.begin + (ahead >> 8));
+                            for (int k = 0; k < 3; ++k) detail::prefetch(mesh_vertices + v[k]);
+                        }
                     }
-                    const detail::TriRecord& rec = ch.records[bin[i]];
-                    if (detail::group_rasterizer && !lit && (rec.flags & detail::record_tiny)) {
+                    if (detail::group_rasterizer && !lit && (bin[i] & detail::record_tiny)) {
                         // A run of tiny triangles: drawn 16 lanes at a time, a lane per
                         // 4 x 4 part of a box.
                         detail::TriangleGroup group;
                         std::size_t n = 0;
                         for (; i + n < bin.size(); ++n) {
-                            const detail::TriRecord& r = ch.records[bin[i + n]];
-                            if (!(r.flags & detail::record_tiny)) break;
-                            const int columns = r.flags & detail::record_wide ? 2 : 1;
-                            const int rows = r.flags & detail::record_tall ? 2 : 1;
+                            const std::uint32_t e = bin[i + n];
+                            if (!(e & detail::record_tiny)) break;
+                            const int columns = e & detail::record_wide ? 2 : 1;
+                            const int rows = e & detail::record_tall ? 2 : 1;
                             if (group.n + columns * rows > detail::group_size) break;
+                            const detail::TriRecord r = detail::binned(ch, indices, e);
                             for (int py = 0; py < rows; ++py)
                                 for (int px = 0; px < columns; ++px) {
                                     for (int k = 0; k < 3; ++k) group.index[k][group.n] = r.v[k];
@@ -660,6 +679,7 @@ public:
                             continue;
                         }
                     }
+                    const detail::TriRecord rec = detail::binned(ch, indices, bin[i]);
                     const std::uint32_t kind = rec.flags & 3u;
                     if (kind == detail::record_folded) {
                         detail::rasterize_folded(ch.folds[rec.v[0]], draw, bt, counts);
