@@ -318,7 +318,7 @@ TEST_CASE("simd::pack_rgba8 saturates each channel and orders the bytes r, g, b,
     }
 }
 
-TEST_CASE("simd::store_records8 and simd::load_vec3 move lanes to and from records") {
+TEST_CASE("simd::store_records8, store_records6 and load_vec3 move lanes to and from records") {
     namespace simd = scanrast::detail::simd;
     constexpr int N = simd::width;
     std::mt19937 rng(5);
@@ -338,6 +338,17 @@ TEST_CASE("simd::store_records8 and simd::load_vec3 move lanes to and from recor
             CHECK(records[std::size_t(8 * i + r)] == rows[r][i]);
         }
     for (int k = 8 * N; k < 8 * N + 8; ++k) CHECK(records[std::size_t(k)] == -1.0f);
+    // Six-value records (the vertex stage's PackedVertex), end to end.
+    std::vector<float> six(6 * N + 6, -1.0f);
+    const simd::F six_lanes[6] = {lanes[0], lanes[1], lanes[2], lanes[3], lanes[4], lanes[5]};
+    simd::store_records6(six_lanes, six.data());
+    for (int i = 0; i < N; ++i)
+        for (int r = 0; r < 6; ++r) {
+            CAPTURE(i);
+            CAPTURE(r);
+            CHECK(six[std::size_t(6 * i + r)] == rows[r][i]);
+        }
+    for (int k = 6 * N; k < 6 * N + 6; ++k) CHECK(six[std::size_t(k)] == -1.0f);
 
     std::vector<float> xyz(3 * N);
     for (float& f : xyz) f = u(rng);

@@ -122,7 +122,8 @@ struct TriChunk {
 
 inline void push_vertex(VertexArrays& a, std::int64_t x, std::int64_t y, float z, float inv_w, const ClipVertex& c,
                         bool per_pixel) {
-    a.v.push_back({std::int32_t(x), std::int32_t(y), z, inv_w, c.colour.r, c.colour.g, c.colour.b, 0});
+    a.v.push_back({std::int32_t(x), std::int32_t(y), z, inv_w,
+                   {to_unorm16(c.colour.r), to_unorm16(c.colour.g), to_unorm16(c.colour.b)}, 0});
     if (per_pixel)
         a.eye.push_back({c.eye_position.x, c.eye_position.y, c.eye_position.z, c.eye_normal.x, c.eye_normal.y,
                          c.eye_normal.z});
@@ -199,7 +200,9 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
     for (int k = 0; k < 3; ++k) {
         const std::uint32_t j = i[k];
         v[k].position = transform_point(d.uniforms.mvp, d.mesh->positions[j]);  // the vertex stage's bits
-        v[k].colour = {va.v[j].r, va.v[j].g, va.v[j].b, 1.0f};
+        float rgb[3];
+        colour_of(va.v[j], rgb);
+        v[k].colour = {rgb[0], rgb[1], rgb[2], 1.0f};
         if (d.uniforms.per_pixel) {
             const EyeVertex& e = va.eye[j];
             v[k].eye_position = {e.px, e.py, e.pz};
@@ -346,9 +349,9 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
     // and degenerate triangles stop there, and tiny ones that cover no pixel
     // centre; the rest are binned in order, those with an outcode one by one.
     constexpr int N = simd::width, DW = simd::double_width;
-    if (N >= 4 && vertex_count <= (std::size_t(1) << 28)) {  // index x 8 fits int32
+    if (N >= 4 && vertex_count <= (std::size_t(1) << 28)) {  // index x 6 fits int32
         using simd::I;
-        const auto* words = reinterpret_cast<const std::int32_t*>(vp);  // PackedVertex: 8 words
+        const auto* words = reinterpret_cast<const std::int32_t*>(vp);  // PackedVertex: 6 words
         const I count = I::set1(std::int32_t(vertex_count)), zero = I::set1(0);
         for (; t + std::size_t(N) <= c.end; t += std::size_t(N)) {
             I ia, ib, ic;
@@ -357,16 +360,17 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
             const simd::M in_range = (ia >= zero) & ~(ia >= count) & (ib >= zero) & ~(ib >= count) & (ic >= zero) &
                                      ~(ic >= count);
             if (!in_range.all()) break;  // the rest one by one, which finds the index and stops
-            const I ka = ia.shl<3>(), kb = ib.shl<3>(), kc = ic.shl<3>();
+            const I ka = (ia + ia.shl<1>()).shl<1>(), kb = (ib + ib.shl<1>()).shl<1>(), kc = (ic + ic.shl<1>()).shl<1>();
             alignas(64) std::int32_t x[3][N], y[3][N], vi[3][N], box[4][N];
             ia.store(vi[0]), ib.store(vi[1]), ic.store(vi[2]);
             I xa, xb, xc, ya, yb, yc;
             simd::gather_pair(words, ka, xa, ya), simd::gather_pair(words, kb, xb, yb), simd::gather_pair(words, kc, xc, yc);
             xa.store(x[0]), xb.store(x[1]), xc.store(x[2]);
             ya.store(y[0]), yb.store(y[1]), yc.store(y[2]);
-            // The outcodes only when some vertex of the draw has one.
+            // The outcodes (the high half of word 5) only when some vertex has one.
             const I code = any_code == 0 ? zero
-                                           : I::gather(words + 7, ka) | I::gather(words + 7, kb) | I::gather(words + 7, kc);
+                                         : (I::gather(words + 5, ka) | I::gather(words + 5, kb) | I::gather(words + 5, kc))
+                                               .shr<16>();
             const std::uint32_t special = (code >= I::set1(1)).bits();
             std::uint32_t pos = 0, neg = 0;
             // In 32-bit lanes when every difference is below 2^15 (the products
@@ -686,8 +690,8 @@ public:
                         continue;
                     }
                     const detail::VertexArrays& s = kind == detail::record_pool ? ch.pool : draw.vertices;
-                    const detail::PackedVertex& pr = s.v[rec.v[rec.flags >> 2 & 3u]];
-                    const float provoking[3] = {pr.r, pr.g, pr.b};
+                    float provoking[3];
+                    detail::colour_of(s.v[rec.v[rec.flags >> 2 & 3u]], provoking);
                     if (!lit && detail::rasterize_tiny(s.v[rec.v[0]], s.v[rec.v[1]], s.v[rec.v[2]], draw.raster,
                                                        provoking, bt, counts))
                         continue;
@@ -696,7 +700,8 @@ public:
                         const std::uint32_t j = rec.v[k];
                         const detail::PackedVertex& pv = s.v[j];
                         t.x[k] = pv.x, t.y[k] = pv.y, t.z[k] = pv.z, t.inv_w[k] = pv.inv_w;
-                        t.r[k] = pv.r, t.g[k] = pv.g, t.b[k] = pv.b;
+                        t.r[k] = detail::from_unorm16(pv.colour[0]), t.g[k] = detail::from_unorm16(pv.colour[1]),
+                        t.b[k] = detail::from_unorm16(pv.colour[2]);
                         if (lit) {
                             const detail::EyeVertex& e = s.eye[j];
                             const float a[6] = {e.px, e.py, e.pz, e.nx, e.ny, e.nz};

@@ -56,18 +56,22 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
     using simd::I;
     using simd::M;
     constexpr std::int32_t one = std::int32_t(subpixel_one);
-    const auto* words = reinterpret_cast<const std::int32_t*>(vertices);  // PackedVertex: 8 words
+    const auto* words = reinterpret_cast<const std::int32_t*>(vertices);  // PackedVertex: 6 words
     // The vertices, a triangle per lane.
     I x[3], y[3];
     F z[3], q[3], r[3], g[3], b[3];
     for (int k = 0; k < 3; ++k) {
-        const I key = I::load(reinterpret_cast<const std::int32_t*>(group.index[k])).shl<3>();
-        I zi, qi, ri, gi;
+        const I index = I::load(reinterpret_cast<const std::int32_t*>(group.index[k]));
+        const I key = (index + index.shl<1>()).shl<1>();
+        I zi, qi, rg, bc;
         simd::gather_pair(words, key, x[k], y[k]);
         simd::gather_pair(words + 2, key, zi, qi);
-        simd::gather_pair(words + 4, key, ri, gi);
-        z[k] = simd::as_float(zi), q[k] = simd::as_float(qi), r[k] = simd::as_float(ri), g[k] = simd::as_float(gi);
-        b[k] = simd::as_float(I::gather(words + 6, key));
+        simd::gather_pair(words + 4, key, rg, bc);
+        z[k] = simd::as_float(zi), q[k] = simd::as_float(qi);
+        const I low16 = I::set1(0xffff);
+        const F scale = F::set1(unorm16_scale);  // as from_unorm16
+        r[k] = simd::to_float(rg & low16) * scale, g[k] = simd::to_float(rg.shr<16>() & low16) * scale;
+        b[k] = simd::to_float(bc & low16) * scale;
     }
     // The lane's part of the box (4 x 4 pixels from the box's first pixel,
     // plus 4 to the right and / or up), clipped to this band.

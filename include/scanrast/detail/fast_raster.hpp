@@ -253,16 +253,20 @@ SCANRAST_LANE_INLINE void tiny_tile(const PackedVertex& v0, const PackedVertex& 
     F r, g, b;
     if (s.shading == Shading::flat) {
         r = F::set1(provoking[0]), g = F::set1(provoking[1]), b = F::set1(provoking[2]);
-    } else if (s.interpolation == Interpolation::perspective) {
-        const float q0 = v0.inv_w, q1 = v1.inv_w, q2 = v2.inv_w;
-        const F inv_q = simd::rcp(plane_lanes(l1, l2, q0, q1, q2));
-        r = plane_lanes(l1, l2, v0.r * q0, v1.r * q1, v2.r * q2) * inv_q;
-        g = plane_lanes(l1, l2, v0.g * q0, v1.g * q1, v2.g * q2) * inv_q;
-        b = plane_lanes(l1, l2, v0.b * q0, v1.b * q1, v2.b * q2) * inv_q;
     } else {
-        r = plane_lanes(l1, l2, v0.r, v1.r, v2.r);
-        g = plane_lanes(l1, l2, v0.g, v1.g, v2.g);
-        b = plane_lanes(l1, l2, v0.b, v1.b, v2.b);
+        float c0[3], c1[3], c2[3];
+        colour_of(v0, c0), colour_of(v1, c1), colour_of(v2, c2);
+        if (s.interpolation == Interpolation::perspective) {
+            const float q0 = v0.inv_w, q1 = v1.inv_w, q2 = v2.inv_w;
+            const F inv_q = simd::rcp(plane_lanes(l1, l2, q0, q1, q2));
+            r = plane_lanes(l1, l2, c0[0] * q0, c1[0] * q1, c2[0] * q2) * inv_q;
+            g = plane_lanes(l1, l2, c0[1] * q0, c1[1] * q1, c2[1] * q2) * inv_q;
+            b = plane_lanes(l1, l2, c0[2] * q0, c1[2] * q1, c2[2] * q2) * inv_q;
+        } else {
+            r = plane_lanes(l1, l2, c0[0], c1[0], c2[0]);
+            g = plane_lanes(l1, l2, c0[1], c1[1], c2[1]);
+            b = plane_lanes(l1, l2, c0[2], c1[2], c2[2]);
+        }
     }
     rgba8_lanes(r, g, b).store_rows(bt.colour + at, up, pass);
 }

@@ -26,15 +26,29 @@
 
 namespace scanrast::detail {
 
-// One vertex as setup and the rasterizer read it: everything in half a
-// cache line, so that the three vertices of a triangle are three loads.
+// One vertex as setup and the rasterizer read it, in 24 bytes: the vertex
+// arrays are the largest thing a frame writes and reads back, and on two
+// cores memory is what both wait for. Colour as 16-bit fractions
+// (unorm16, 65535 = 1) is 256 times finer than the 8-bit output.
 struct PackedVertex {
-    std::int32_t x, y;     // 16.8 fixed window position (valid where the outcode has no clip bit)
-    float z, inv_w;        // window depth, 1 / w
-    float r, g, b;         // colour
-    std::uint32_t code;    // outcode
+    std::int32_t x, y;          // 16.8 fixed window position (valid where the outcode has no clip bit)
+    float z, inv_w;             // window depth, 1 / w
+    std::uint16_t colour[3];    // r, g, b in [0, 1] as unorm16
+    std::uint16_t code;         // outcode
 };
-static_assert(sizeof(PackedVertex) == 32);
+static_assert(sizeof(PackedVertex) == 24 && alignof(PackedVertex) == 4);
+static_assert(outcode_non_finite < (1u << 16));
+inline constexpr float unorm16_scale = 1.0f / 65535.0f;
+
+// c in [0, 1] (NaN as 0) to the nearest unorm16.
+inline std::uint16_t to_unorm16(float c) noexcept {
+    const float t = c >= 0.0f ? (c <= 1.0f ? c : 1.0f) : 0.0f;
+    return std::uint16_t(t * 65535.0f + 0.5f);
+}
+inline float from_unorm16(std::uint16_t c) noexcept { return float(c) * unorm16_scale; }
+inline void colour_of(const PackedVertex& v, float out[3]) noexcept {
+    for (int k = 0; k < 3; ++k) out[k] = from_unorm16(v.colour[k]);
+}
 
 // Eye-space position and normal, for per-pixel Phong shading.
 struct EyeVertex {
@@ -283,13 +297,21 @@ inline std::uint32_t fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u
     };
     Batch batches[2];
     int waiting = 0;
-    // Structure of arrays back to PackedVertex records (fields in this order), N at once.
-    static_assert(offsetof(PackedVertex, y) == 4 && offsetof(PackedVertex, code) == 28);
+    // Structure of arrays back to PackedVertex records (six words: x, y, z,
+    // 1 / w, r | g << 16, b | code << 16), N at once. Colours are in [0, 1]:
+    // rounding them to unorm16 in int32 lanes cannot overflow.
+    static_assert(offsetof(PackedVertex, y) == 4 && offsetof(PackedVertex, colour) == 16 &&
+                  offsetof(PackedVertex, code) == 22);
     const auto store = [&](const Batch& b) {
-        const F rows[8] = {simd::as_float(simd::I::load(b.xs)), simd::as_float(simd::I::load(b.ys)), F::load(b.zs),
-                           F::load(b.iws), F::load(b.rs), F::load(b.gs), F::load(b.bs),
-                           simd::as_float(simd::I::load(reinterpret_cast<const std::int32_t*>(b.code)))};
-        simd::store_records8(rows, out.v.data() + b.base);
+        using simd::I;
+        const F k = F::set1(65535.0f);
+        const I low16 = I::set1(0xffff);
+        const I r = simd::round_to_int(F::load(b.rs) * k), g = simd::round_to_int(F::load(b.gs) * k);
+        const I bl = simd::round_to_int(F::load(b.bs) * k);
+        const I code = I::load(reinterpret_cast<const std::int32_t*>(b.code));
+        const F rows[6] = {simd::as_float(I::load(b.xs)), simd::as_float(I::load(b.ys)), F::load(b.zs), F::load(b.iws),
+                           simd::as_float((r & low16) | g.shl<16>()), simd::as_float((bl & low16) | code.shl<16>())};
+        simd::store_records6(rows, out.v.data() + b.base);
     };
     const auto light_waiting = [&] {
         lanes::V3 c[2];

@@ -200,10 +200,11 @@ SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
                             _mm512_or_si512(_mm512_slli_epi32(sat(b.v), 16), _mm512_set1_epi32(std::int32_t(0xff000000u))))};
 #endif
 }
-// `width` records of eight 32-bit values: record i (at dst + 32 i bytes)
-// holds lane i of rows[0..7]. Per 128-bit lane, unpacks and shuffles make
-// 4 x 4 transposes; lane shuffles then pair each record's two halves.
-inline void store_records8(const F (&rows)[8], void* dst) {
+// `width` records of eight 32-bit values, two per vector: pairs[p] holds
+// lanes 2 p and 2 p + 1 of rows[0..7]. Per 128-bit lane, unpacks and
+// shuffles make 4 x 4 transposes; lane shuffles then pair each record's
+// two halves.
+inline void transpose_records8(const F (&rows)[8], __m512 (&pairs)[8]) {
     __m512 t[8], u[8];
     for (int k = 0; k < 4; ++k) {
         t[2 * k] = _mm512_unpacklo_ps(rows[2 * k].v, rows[2 * k + 1].v);
@@ -216,16 +217,56 @@ inline void store_records8(const F (&rows)[8], void* dst) {
         u[4 * h + 2] = _mm512_shuffle_ps(t[4 * h + 1], t[4 * h + 3], _MM_SHUFFLE(1, 0, 1, 0));
         u[4 * h + 3] = _mm512_shuffle_ps(t[4 * h + 1], t[4 * h + 3], _MM_SHUFFLE(3, 2, 3, 2));
     }
-    float* out = static_cast<float*>(dst);
     for (int j = 0; j < 4; j += 2) {  // records 4 L + j and 4 L + j + 1 in one vector
         const __m512 a01 = _mm512_shuffle_f32x4(u[j], u[4 + j], _MM_SHUFFLE(1, 0, 1, 0));
         const __m512 b01 = _mm512_shuffle_f32x4(u[j + 1], u[5 + j], _MM_SHUFFLE(1, 0, 1, 0));
         const __m512 a23 = _mm512_shuffle_f32x4(u[j], u[4 + j], _MM_SHUFFLE(3, 2, 3, 2));
         const __m512 b23 = _mm512_shuffle_f32x4(u[j + 1], u[5 + j], _MM_SHUFFLE(3, 2, 3, 2));
-        _mm512_storeu_ps(out + 8 * j, _mm512_shuffle_f32x4(a01, b01, _MM_SHUFFLE(2, 0, 2, 0)));
-        _mm512_storeu_ps(out + 8 * (4 + j), _mm512_shuffle_f32x4(a01, b01, _MM_SHUFFLE(3, 1, 3, 1)));
-        _mm512_storeu_ps(out + 8 * (8 + j), _mm512_shuffle_f32x4(a23, b23, _MM_SHUFFLE(2, 0, 2, 0)));
-        _mm512_storeu_ps(out + 8 * (12 + j), _mm512_shuffle_f32x4(a23, b23, _MM_SHUFFLE(3, 1, 3, 1)));
+        pairs[j / 2] = _mm512_shuffle_f32x4(a01, b01, _MM_SHUFFLE(2, 0, 2, 0));
+        pairs[2 + j / 2] = _mm512_shuffle_f32x4(a01, b01, _MM_SHUFFLE(3, 1, 3, 1));
+        pairs[4 + j / 2] = _mm512_shuffle_f32x4(a23, b23, _MM_SHUFFLE(2, 0, 2, 0));
+        pairs[6 + j / 2] = _mm512_shuffle_f32x4(a23, b23, _MM_SHUFFLE(3, 1, 3, 1));
+    }
+}
+// `width` records of eight 32-bit values: record i (at dst + 32 i bytes)
+// holds lane i of rows[0..7].
+inline void store_records8(const F (&rows)[8], void* dst) {
+    __m512 pairs[8];
+    transpose_records8(rows, pairs);
+    float* out = static_cast<float*>(dst);
+    for (int p = 0; p < 8; ++p) _mm512_storeu_ps(out + 16 * p, pairs[p]);
+}
+// `width` records of six 32-bit values: record i (at dst + 24 i bytes)
+// holds lane i of rows[0..5]. Transposed as eight-value records, then each
+// output vector (16 values, parts of three records) gathered from the two
+// record pairs it spans by one two-source permute.
+inline void store_records6(const F (&rows)[6], void* dst) {
+    const F zero = F::set1(0.0f);
+    const F rows8[8] = {rows[0], rows[1], rows[2], rows[3], rows[4], rows[5], zero, zero};
+    __m512 pairs[8];
+    transpose_records8(rows8, pairs);
+    // Output vector j holds values 16 j .. 16 j + 15 of the records laid end
+    // to end: value w is field w % 6 of record w / 6, in pair w / 12.
+    struct Table {
+        std::int32_t first[6];
+        std::int32_t index[6][16];
+    };
+    static constexpr Table table = [] {
+        Table t{};
+        for (int j = 0; j < 6; ++j) {
+            t.first[j] = 16 * j / 12;
+            for (int k = 0; k < 16; ++k) {
+                const int w = 16 * j + k, record = w / 6;
+                t.index[j][k] = (record / 2 - t.first[j]) * 16 + record % 2 * 8 + w % 6;
+            }
+        }
+        return t;
+    }();
+    float* out = static_cast<float*>(dst);
+    for (int j = 0; j < 6; ++j) {
+        const __m512i index = _mm512_loadu_si512(table.index[j]);
+        const int p = table.first[j];
+        _mm512_storeu_ps(out + 16 * j, _mm512_permutex2var_ps(pairs[p], index, pairs[p + 1]));
     }
 }
 // Lanes x, y, z of `width` consecutive 3-float records at p (arrays of
@@ -652,6 +693,15 @@ inline D max(D a, D b) { return {b.v > a.v ? b.v : a.v}; }
 #endif
 
 #if SCANRAST_SIMD_WIDTH != 16
+// `width` records of six 32-bit values: record i (at dst + 24 i bytes)
+// holds lane i of rows[0..5].
+inline void store_records6(const F (&rows)[6], void* dst) {
+    const F zero = F::set1(0.0f);
+    const F rows8[8] = {rows[0], rows[1], rows[2], rows[3], rows[4], rows[5], zero, zero};
+    alignas(64) float records[8 * width];
+    store_records8(rows8, records);
+    for (int i = 0; i < width; ++i) std::memcpy(static_cast<char*>(dst) + 24 * i, records + 8 * i, 24);
+}
 // Lanes x, y, z of `width` consecutive 3-float records at p.
 inline void load_vec3(const float* p, F& x, F& y, F& z) {
     alignas(64) float a[3][width];
