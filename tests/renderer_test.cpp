@@ -329,26 +329,24 @@ TEST_CASE("simd::store_records8, store_records6 and load_vec3 move lanes to and 
         for (int i = 0; i < N; ++i) rows[r][i] = u(rng);
         lanes[r] = simd::F::load(rows[r]);
     }
-    std::vector<float> records(8 * N + 8, -1.0f);  // one record past the end must stay
-    simd::store_records8(lanes, records.data());
-    for (int i = 0; i < N; ++i)
-        for (int r = 0; r < 8; ++r) {
-            CAPTURE(i);
-            CAPTURE(r);
-            CHECK(records[std::size_t(8 * i + r)] == rows[r][i]);
-        }
-    for (int k = 8 * N; k < 8 * N + 8; ++k) CHECK(records[std::size_t(k)] == -1.0f);
-    // Six-value records (the vertex stage's PackedVertex), end to end.
-    std::vector<float> six(6 * N + 6, -1.0f);
+    // Records of `size` values end to end: record i holds lane i of rows[0 .. size - 1];
+    // one record past the end must stay.
+    const auto check_records = [&](const std::vector<float>& records, int size) {
+        for (int i = 0; i < N; ++i)
+            for (int r = 0; r < size; ++r) {
+                CAPTURE(size);
+                CAPTURE(i);
+                CAPTURE(r);
+                CHECK(records[std::size_t(size * i + r)] == rows[r][i]);
+            }
+        for (int k = size * N; k < size * N + size; ++k) CHECK(records[std::size_t(k)] == -1.0f);
+    };
+    std::vector<float> eight(8 * N + 8, -1.0f), six(6 * N + 6, -1.0f);
+    simd::store_records8(lanes, eight.data());
+    check_records(eight, 8);
     const simd::F six_lanes[6] = {lanes[0], lanes[1], lanes[2], lanes[3], lanes[4], lanes[5]};
-    simd::store_records6(six_lanes, six.data());
-    for (int i = 0; i < N; ++i)
-        for (int r = 0; r < 6; ++r) {
-            CAPTURE(i);
-            CAPTURE(r);
-            CHECK(six[std::size_t(6 * i + r)] == rows[r][i]);
-        }
-    for (int k = 6 * N; k < 6 * N + 6; ++k) CHECK(six[std::size_t(k)] == -1.0f);
+    simd::store_records6(six_lanes, six.data());  // the vertex stage's PackedVertex
+    check_records(six, 6);
 
     std::vector<float> xyz(3 * N);
     for (float& f : xyz) f = u(rng);
