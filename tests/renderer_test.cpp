@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -256,6 +257,25 @@ TEST_CASE("large draws: vertices lit as their triangles reach them, in any index
                     CHECK(same_pixels(fb, first));
             }
         }
+    }
+}
+
+TEST_CASE("simd::compress_store keeps the chosen lanes in lane order") {
+    namespace simd = scanrast::detail::simd;
+    constexpr int N = simd::width;
+    alignas(64) std::int32_t lanes[N];
+    for (int i = 0; i < N; ++i) lanes[i] = 100 + 7 * i;
+    const simd::I v = simd::I::load(lanes);
+    for (std::uint32_t mask = 0; mask < (1u << N); mask += N >= 8 ? 37u : 1u) {
+        CAPTURE(mask);
+        std::int32_t out[N + 1];
+        for (std::int32_t& o : out) o = -1;
+        const int n = simd::compress_store(v, mask, out);
+        CHECK(n == std::popcount(mask));
+        int k = 0;
+        for (int i = 0; i < N; ++i)
+            if (mask >> i & 1u) CHECK(out[k++] == lanes[i]);
+        CHECK(out[N] == -1);  // at most `width` words written
     }
 }
 

@@ -46,7 +46,8 @@ namespace scanrast {
 
 namespace detail {
 
-inline constexpr int band_rows = 32;                 // rows of one band: its colour and depth stay in L2
+inline constexpr int band_shift = 5;
+inline constexpr int band_rows = 1 << band_shift;    // rows of one band: its colour and depth stay in L2
 inline constexpr std::size_t vertex_chunk = 1024;   // vertices a task lights at once (a multiple of every simd width)
 inline constexpr std::size_t triangle_chunk = 8192;  // triangles per binning task
 inline constexpr std::size_t small_draw_vertices = 16384;  // a draw lit and binned by one task
@@ -109,11 +110,37 @@ inline constexpr std::uint32_t record_tiny = 1u << 4, record_wide = 1u << 5, rec
 // record: `at` is its index in `records`.
 static_assert(triangle_chunk < (std::size_t(1) << 24));
 
+// One band's entries of a chunk: a list that grows by whole lanes (a group
+// of triangles' entries are compressed straight into it) and keeps its
+// memory from frame to frame.
+class EntryList {
+public:
+    std::size_t size() const noexcept { return n_; }
+    const std::uint32_t* data() const noexcept { return buf_.data(); }
+    void clear() noexcept { n_ = 0; }
+    void push_back(std::uint32_t entry) {
+        make_room(1);
+        buf_[n_++] = entry;
+    }
+    // The lanes of `entries` set in `lanes`, in lane order.
+    void append(simd::I entries, std::uint32_t lanes) {
+        make_room(std::size_t(simd::width));
+        n_ += std::size_t(simd::compress_store(entries, lanes, reinterpret_cast<std::int32_t*>(buf_.data() + n_)));
+    }
+
+private:
+    void make_room(std::size_t k) {
+        if (n_ + k > buf_.size()) buf_.resize(std::max(2 * buf_.size(), n_ + k + 256));
+    }
+    std::vector<std::uint32_t> buf_;
+    std::size_t n_ = 0;
+};
+
 struct TriChunk {
     const FastDraw* draw = nullptr;
     std::size_t begin = 0, end = 0;  // triangles of draw->mesh
     std::vector<TriRecord> records;                // clipped and folded triangles
-    std::vector<std::vector<std::uint32_t>> bins;  // per band: entries
+    std::vector<EntryList> bins;                   // per band
     VertexArrays pool;                             // vertices made by clipping
     std::vector<FoldedPolygon> folds;              // clipped polygons snapping folded (records with no source)
     Stats stats;
@@ -132,7 +159,7 @@ inline void push_vertex(VertexArrays& a, std::int64_t x, std::int64_t y, float z
 // Adds an entry to the bins of the bands its pixel rows [box.y0, box.y1) meet.
 inline void add_entry(TriChunk& c, std::uint32_t entry, const PixelRect& box, int bands) {
     // The box lies in the framebuffer: its rows are not negative.
-    const int b0 = int(unsigned(box.y0) / band_rows), b1 = std::min(bands - 1, int(unsigned(box.y1 - 1) / band_rows));
+    const int b0 = box.y0 >> band_shift, b1 = std::min(bands - 1, (box.y1 - 1) >> band_shift);
     for (int b = b0; b <= b1; ++b) c.bins[std::size_t(b)].push_back(entry);
 }
 
@@ -262,6 +289,45 @@ inline void rasterize_folded(const FoldedPolygon& f, const FastDraw& d, const Ba
         visit_with(InterpolatedColour{});
     counts.fragments += n.fragments;
     counts.passed += n.passed;
+}
+
+// bin_mesh_triangle for the lanes set in `lanes`: triangles at + lane of
+// the chunk, their pixel boxes [x0, x1) x [y0, y1), counter-clockwise
+// where set in `ccw`. Each band's entries are compressed into its list in
+// lane order.
+inline void bin_mesh_lanes(TriChunk& c, const PixelRect& scissor, simd::I x0, simd::I y0, simd::I x1, simd::I y1,
+                           std::uint32_t ccw, std::uint32_t lanes, std::size_t at, int bands) {
+    using simd::I;
+    using simd::M;
+    constexpr int N = simd::width;
+    const auto pick = [](M m, I a, I b) { return simd::as_int(simd::select(m, simd::as_float(a), simd::as_float(b))); };
+    const I bx0 = simd::max(x0, I::set1(scissor.x0)), by0 = simd::max(y0, I::set1(scissor.y0));
+    const I bx1 = simd::min(x1, I::set1(scissor.x1)), by1 = simd::min(y1, I::set1(scissor.y1));
+    lanes &= (~(bx0 >= bx1) & ~(by0 >= by1)).bits();
+    if (lanes == 0) return;
+    const I w = x1 - x0, h = y1 - y0, zero = I::set1(0), four = I::set1(4), eight = I::set1(8);
+    const I size = pick((eight >= w) & (eight >= h),
+                        I::set1(std::int32_t(record_tiny)) | pick(four >= w, zero, I::set1(std::int32_t(record_wide))) |
+                            pick(four >= h, zero, I::set1(std::int32_t(record_tall))),
+                        zero);
+    alignas(64) static constexpr std::int32_t lane_bit[16] = {1 << 0, 1 << 1, 1 << 2,  1 << 3,  1 << 4,  1 << 5,
+                                                              1 << 6, 1 << 7, 1 << 8,  1 << 9,  1 << 10, 1 << 11,
+                                                              1 << 12, 1 << 13, 1 << 14, 1 << 15};
+    const M is_ccw = (I::set1(std::int32_t(ccw)) & I::load(lane_bit)) >= I::set1(1);
+    const I slot = pick(is_ccw, I::set1(2 << 2), I::set1(1 << 2));  // the third vertex provoking
+    const I entry = (I::set1(std::int32_t(at)) + I::ramp()).shl<8>() | slot | size | I::set1(std::int32_t(record_mesh));
+    const I b0 = by0.shr<band_shift>(), b1 = simd::min((by1 - I::set1(1)).shr<band_shift>(), I::set1(bands - 1));
+    alignas(64) std::int32_t first[N], last[N];
+    b0.store(first), b1.store(last);
+    int lo = bands, hi = -1;
+    for (std::uint32_t m = lanes; m != 0; m &= m - 1) {
+        const int k = std::countr_zero(m);
+        lo = std::min(lo, first[k]), hi = std::max(hi, last[k]);
+    }
+    for (int b = lo; b <= hi; ++b) {
+        const std::uint32_t in = lanes & ((I::set1(b) >= b0) & (b1 >= I::set1(b))).bits();
+        if (in != 0) c.bins[std::size_t(b)].append(entry, in);
+    }
 }
 
 // The lanes whose triangle has a box of at most 4 x 4 pixels (x0, y0, w,
@@ -395,21 +461,26 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
             }
             const std::uint32_t lanes = N >= 32 ? ~0u : (1u << N) - 1u, plain = lanes & ~special;
             const std::uint32_t nonzero = (pos | neg) & plain;
-            const std::uint32_t visible = cull_area_sign == 0 ? nonzero : (cull_area_sign < 0 ? pos : neg) & plain;
+            std::uint32_t visible = cull_area_sign == 0 ? nonzero : (cull_area_sign < 0 ? pos : neg) & plain;
             degenerate += unsigned(std::popcount(plain & ~nonzero));
             culled += unsigned(std::popcount(nonzero & ~visible));
             rasterized += unsigned(std::popcount(visible));
-            std::uint32_t uncovered = 0;
             if (visible != 0) {  // the pixel box of each (as pixel_box)
                 const I round_up = I::set1(std::int32_t(subpixel_one - 1)), one_px = I::set1(1);
                 const I x0 = (simd::min(xa, simd::min(xb, xc)) + round_up).shr<subpixel_bits>();
                 const I y0 = (simd::min(ya, simd::min(yb, yc)) + round_up).shr<subpixel_bits>();
                 const I x1 = simd::max(xa, simd::max(xb, xc)).shr<subpixel_bits>() + one_px;
                 const I y1 = simd::max(ya, simd::max(yb, yc)).shr<subpixel_bits>() + one_px;
+                const std::uint32_t kept = visible & ~covers_no_pixel(xa, ya, xb, yb, xc, yc, x0, y0, x1 - x0, y1 - y0);
+                if (special == 0) {  // all in lanes
+                    bin_mesh_lanes(c, scissor, x0, y0, x1, y1, pos, kept, t - c.begin, bands);
+                    continue;
+                }
                 x0.store(box[0]), y0.store(box[1]), x1.store(box[2]), y1.store(box[3]);
-                uncovered = visible & covers_no_pixel(xa, ya, xb, yb, xc, yc, x0, y0, x1 - x0, y1 - y0);
+                visible = kept;
             }
-            for (std::uint32_t b = (visible & ~uncovered) | special; b != 0; b &= b - 1) {
+            // In lane order, so that clipped triangles' records stay in submission order.
+            for (std::uint32_t b = visible | special; b != 0; b &= b - 1) {
                 const int k = std::countr_zero(b);
                 if (special >> k & 1u)
                     one(t + std::size_t(k));  // its indices are in range
@@ -640,13 +711,15 @@ public:
                 const detail::BandTarget bt{colour, depth, width, height, clip};
                 const detail::FastDraw& draw = *ch.draw;
                 const detail::VertexUniforms* lit = draw.uniforms.per_pixel ? &draw.uniforms : nullptr;
-                const std::vector<std::uint32_t>& bin = ch.bins[b];
+                // In locals: the pixel stores below could otherwise be taken to change them.
+                const std::uint32_t* bin = ch.bins[b].data();
+                const std::size_t bin_size = ch.bins[b].size();
                 const detail::PackedVertex* mesh_vertices = draw.vertices.v.data();
                 const std::uint32_t* indices = draw.mesh->indices.data();
-                for (std::size_t i = 0; i < bin.size(); ++i) {
+                for (std::size_t i = 0; i < bin_size; ++i) {
                     // The vertices of a triangle a few ahead are fetched while this one is drawn:
                     // the band reads them in an order the hardware cannot guess.
-                    if (i + detail::prefetch_distance < bin.size()) {
+                    if (i + detail::prefetch_distance < bin_size) {
                         const std::uint32_t ahead = bin[i + detail::prefetch_distance];
                         if ((ahead & 3u) == detail::record_mesh) {
                             const std::uint32_t* v = indices + 3 * (ch.begin + (ahead >> 8));
@@ -658,7 +731,7 @@ public:
                         // 4 x 4 part of a box.
                         detail::TriangleGroup group;
                         std::size_t n = 0;
-                        for (; i + n < bin.size(); ++n) {
+                        for (; i + n < bin_size; ++n) {
                             const std::uint32_t e = bin[i + n];
                             if (!(e & detail::record_tiny)) break;
                             const int columns = e & detail::record_wide ? 2 : 1;

@@ -6,6 +6,7 @@
 // overrides it, e.g. to test a narrower width on a wider machine. The fast
 // path is written once over these types; the choice changes no public type.
 
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -710,6 +711,23 @@ inline void load_vec3(const float* p, F& x, F& y, F& z) {
     x = F::load(a[0]), y = F::load(a[1]), z = F::load(a[2]);
 }
 #endif
+
+// The lanes of v whose bit is set in `lanes`, in lane order, to out[0 ..
+// popcount(lanes)); writes up to `width` words (out must have room for
+// them). Returns how many it kept.
+inline int compress_store(I v, std::uint32_t lanes, std::int32_t* out) {
+#if SCANRAST_SIMD_WIDTH == 16
+    // A compress in registers and a plain store: a compressing store to
+    // memory is microcoded on some processors.
+    _mm512_storeu_si512(out, _mm512_maskz_compress_epi32(__mmask16(lanes), v.v));
+#else
+    alignas(64) std::int32_t a[width];
+    v.store(a);
+    int n = 0;
+    for (std::uint32_t m = lanes; m != 0; m &= m - 1) out[n++] = a[std::countr_zero(m)];
+#endif
+    return std::popcount(lanes);
+}
 
 // Lanes base[index[i]] and base[index[i] + 1], two neighbouring words of
 // each record: with AVX-512 two gathers of 8 word pairs (half the elements
