@@ -427,8 +427,7 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
                                      ~(ic >= count);
             if (!in_range.all()) break;  // the rest one by one, which finds the index and stops
             const I ka = (ia + ia.shl<1>()).shl<1>(), kb = (ib + ib.shl<1>()).shl<1>(), kc = (ic + ic.shl<1>()).shl<1>();
-            alignas(64) std::int32_t x[3][N], y[3][N], vi[3][N], box[4][N];
-            ia.store(vi[0]), ib.store(vi[1]), ic.store(vi[2]);
+            alignas(64) std::int32_t x[3][N], y[3][N], box[4][N];
             I xa, xb, xc, ya, yb, yc;
             simd::gather_pair(words, ka, xa, ya), simd::gather_pair(words, kb, xb, yb), simd::gather_pair(words, kc, xc, yc);
             xa.store(x[0]), xb.store(x[1]), xc.store(x[2]);
