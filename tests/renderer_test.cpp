@@ -54,9 +54,10 @@ void check_stats_equal(const scanrast::Stats& a, const scanrast::Stats& b) {
 
 // Draws m with p into two framebuffers cleared alike, on the fast path and
 // the reference: the same statistics, depth within 1e-6 and colour within
-// 1/255 at every pixel. Returns the reference's statistics.
+// 1/255 at every pixel. Returns the reference's statistics (and the fast
+// path's image in *fast_image if given).
 scanrast::Stats check_fast_matches_reference(const scanrast::Mesh& m, const scanrast::Pipeline& p, int width, int height,
-                                             float clear_depth) {
+                                             float clear_depth, Framebuffer* fast_image = nullptr) {
     Framebuffer ref(width, height), fast(width, height);
     ref.clear({0, 0, 0, 1}, clear_depth);
     fast.clear({0, 0, 0, 1}, clear_depth);
@@ -74,6 +75,7 @@ scanrast::Stats check_fast_matches_reference(const scanrast::Mesh& m, const scan
         }
     CHECK(depth_mismatches == 0);
     CHECK(colour_mismatches == 0);
+    if (fast_image) *fast_image = fast;
     return rs;
 }
 
@@ -241,16 +243,14 @@ TEST_CASE("large draws: vertices lit as their triangles reach them, in any index
             p.projection = glm::perspective(glm::radians(70.0f), 1.5f, 0.7f, 10.0f);  // the near plane cuts the sphere
             p.lights = {scanrast::point_light({1.0f, 2.0f, 3.0f}, {1.0f, 1.0f, 1.0f})};
             p.options.shading = shading;
-            Framebuffer first(192, 128);
+            Framebuffer first(192, 128), fb(192, 128);
             for (const int threads : {1, 2, 3, 8}) {
                 CAPTURE(threads);
                 p.options.threads = threads;
-                const scanrast::Stats rs = check_fast_matches_reference(m, p, 192, 128, 1.0f);
+                const scanrast::Stats rs = check_fast_matches_reference(m, p, 192, 128, 1.0f, &fb);
                 CHECK(rs.clipped > 10);
                 CHECK(rs.dropped_non_finite >= 3);
                 CHECK(rs.rasterized > 1000);
-                Framebuffer fb(192, 128);
-                scanrast::draw(fb, m, p);
                 if (threads == 1)
                     first = fb;
                 else

@@ -105,8 +105,8 @@ inline constexpr std::uint32_t record_tiny = 1u << 4, record_wide = 1u << 5, rec
 // TriRecord's). A mesh triangle needs no record: `at` is its place in the
 // chunk, and the band reads its vertices from the mesh's indices, in the
 // order its provoking slot tells (2: counter-clockwise as given, 1: the
-// second and third swapped). That halves what binning writes and the bands
-// read for a dense mesh. Clipped triangles and folded polygons have a
+// second and third swapped): 4 bytes per triangle and band instead of a
+// 16-byte record and its index. Clipped triangles and folded polygons have a
 // record: `at` is its index in `records`.
 static_assert(triangle_chunk < (std::size_t(1) << 24));
 

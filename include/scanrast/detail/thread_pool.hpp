@@ -4,10 +4,10 @@
 // and returns when all are done. Which thread runs which index does not
 // matter to the results: every task writes only its own outputs.
 //
-// A flush is three parallel_for calls back to back. A worker that has just
-// finished one waits for the next by spinning for a while before it sleeps:
-// waking a sleeping thread costs tens of microseconds (more in a virtual
-// machine), which is a tenth of a stage of a small frame.
+// A flush is two parallel_for calls back to back (geometry, then bands). A
+// worker that has just finished one waits for the next by spinning for a
+// while before it sleeps, so that the next finds it awake instead of paying
+// for a wake-up through the kernel.
 
 #include <atomic>
 #include <chrono>
@@ -75,30 +75,34 @@ public:
         wake_.notify_all();
         run(task, n);
         // The workers are finishing their last tasks: spin, then sleep.
-        const auto until = std::chrono::steady_clock::now() + spin_time;
-        while (spin_ && pending_.load(std::memory_order_acquire) != 0 && std::chrono::steady_clock::now() < until)
-            for (int k = 0; k < 64; ++k) spin_pause();
-        if (pending_.load(std::memory_order_acquire) != 0) {
+        const auto all_done = [this] { return pending_.load(std::memory_order_acquire) == 0; };
+        if (!spin_until(all_done)) {
             std::unique_lock<std::mutex> lock(mutex_);
-            done_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
+            done_.wait(lock, all_done);
         }
         task_ = nullptr;
     }
 
 private:
+    // Spins for at most spin_time (not at all when spinning is off) until
+    // done() holds; returns done().
+    template <class Done>
+    bool spin_until(Done done) const {
+        const auto until = std::chrono::steady_clock::now() + spin_time;
+        while (spin_ && !done() && std::chrono::steady_clock::now() < until)
+            for (int k = 0; k < 64; ++k) spin_pause();
+        return done();
+    }
     void run(const std::function<void(std::size_t)>& task, std::size_t n) {
         for (std::size_t i = next_.fetch_add(1); i < n; i = next_.fetch_add(1)) task(i);
     }
     void work() {
         std::size_t seen = 0;
         for (;;) {
-            const auto until = std::chrono::steady_clock::now() + spin_time;
-            while (spin_ && generation_.load(std::memory_order_acquire) == seen && !stop_.load() &&
-                   std::chrono::steady_clock::now() < until)
-                for (int k = 0; k < 64; ++k) spin_pause();
-            if (generation_.load(std::memory_order_acquire) == seen) {
+            const auto woken = [&] { return stop_.load() || generation_.load(std::memory_order_acquire) != seen; };
+            if (!spin_until(woken)) {
                 std::unique_lock<std::mutex> lock(mutex_);
-                wake_.wait(lock, [&] { return stop_.load() || generation_.load(std::memory_order_acquire) != seen; });
+                wake_.wait(lock, woken);
             }
             if (stop_.load()) return;
             seen = generation_.load(std::memory_order_acquire);
