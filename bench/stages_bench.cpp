@@ -27,7 +27,7 @@ void vertex_stage(benchmark::State& state) {
     const scanrast::Mesh mesh = scanrast::uv_sphere(256, 512);
     const auto model = state.range(1) ? scanrast::LightingModel::phong : scanrast::LightingModel::opengl;
     const scanrast::Pipeline p = lit_pipeline(int(state.range(0)), model);
-    scanrast::detail::VertexUniforms u;
+    scanrast::fast::VertexUniforms u;
     const scanrast::VertexTransform t({p.model, p.view, p.projection});
     u.mvp = t.model_view_projection;
     u.model_view = t.model_view;
@@ -37,11 +37,11 @@ void vertex_stage(benchmark::State& state) {
     u.model = model;
     u.material = p.material;
     u.lights = scanrast::eye_space_lights(p);
-    u.terms = scanrast::detail::light_terms(u.material, u.lights);
-    scanrast::detail::VertexArrays out;
-    out.resize(scanrast::detail::padded(mesh.positions.size()));
+    u.lights_prepared = scanrast::fast::prepare_lights(u.material, u.lights);
+    scanrast::fast::VertexArrays out;
+    out.resize(scanrast::fast::padded(mesh.positions.size()));
     for (auto _ : state) {
-        scanrast::detail::fast_vertex_stage(mesh, u, 0, mesh.positions.size(), out);
+        scanrast::fast::fast_vertex_stage(mesh, u, 0, mesh.positions.size(), out);
         benchmark::DoNotOptimize(out.v.data());
     }
     state.SetItemsProcessed(state.iterations() * std::int64_t(mesh.positions.size()));

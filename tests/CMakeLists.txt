@@ -43,7 +43,8 @@ set(_scanrast_include_dir "${PROJECT_SOURCE_DIR}/include")
 file(GLOB SCANRAST_CORE_HEADERS CONFIGURE_DEPENDS
   RELATIVE "${_scanrast_include_dir}"
   "${_scanrast_include_dir}/scanrast/*.hpp"
-  "${_scanrast_include_dir}/scanrast/detail/*.hpp")
+  "${_scanrast_include_dir}/scanrast/detail/*.hpp"
+  "${_scanrast_include_dir}/scanrast/fast/*.hpp")
 file(GLOB SCANRAST_IO_HEADERS CONFIGURE_DEPENDS
   RELATIVE "${_scanrast_include_dir}"
   "${_scanrast_include_dir}/scanrast/io/*.hpp")

@@ -1,4 +1,4 @@
-// The fast path (renderer.hpp, detail/simd.hpp) against the reference:
+// The fast path (fast/) against the reference:
 // coverage identical pixel for pixel, colour within 1/255, depth within
 // 1e-6, the same statistics; images bit-identical for any thread count.
 
@@ -219,7 +219,7 @@ TEST_CASE("large draws: vertices lit as their triangles reach them, in any index
             CAPTURE(scrambled);
             CAPTURE(int(shading));
             scanrast::Mesh m = scanrast::uv_sphere(96, 192);
-            REQUIRE(m.positions.size() > scanrast::detail::small_draw_vertices);
+            REQUIRE(m.positions.size() > scanrast::fast::small_draw_vertices);
             if (scrambled) {
                 std::vector<std::uint32_t> label(m.positions.size());
                 for (std::uint32_t i = 0; i < label.size(); ++i) label[i] = i;
@@ -261,7 +261,7 @@ TEST_CASE("large draws: vertices lit as their triangles reach them, in any index
 }
 
 TEST_CASE("simd::compress_store keeps the chosen lanes in lane order") {
-    namespace simd = scanrast::detail::simd;
+    namespace simd = scanrast::fast::simd;
     constexpr int N = simd::width;
     alignas(64) std::int32_t lanes[N];
     for (int i = 0; i < N; ++i) lanes[i] = 100 + 7 * i;
@@ -280,7 +280,7 @@ TEST_CASE("simd::compress_store keeps the chosen lanes in lane order") {
 }
 
 TEST_CASE("simd::pow holds its stated error bound") {
-    namespace simd = scanrast::detail::simd;
+    namespace simd = scanrast::fast::simd;
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> ux(0.0f, 1.0f), uy(0.0f, 128.0f);
     double worst = 0.0;
@@ -301,7 +301,7 @@ TEST_CASE("simd::pow holds its stated error bound") {
         }
     }
     CAPTURE(worst);
-    CHECK(worst < scanrast::detail::simd::pow_relative_error_bound);
+    CHECK(worst < scanrast::fast::simd::pow_relative_error_bound);
     CHECK(small_wrong == 0);
     // The lighting equations' special cases.
     alignas(64) float x0[simd::width], y0[simd::width], out[simd::width];
@@ -314,7 +314,7 @@ TEST_CASE("simd::pow holds its stated error bound") {
 }
 
 TEST_CASE("simd::pack_rgba8 saturates each channel and orders the bytes r, g, b, a") {
-    namespace simd = scanrast::detail::simd;
+    namespace simd = scanrast::fast::simd;
     std::mt19937 rng(11);
     std::uniform_int_distribution<std::int32_t> any(-70000, 70000), byte(-2, 257);
     for (int it = 0; it < 2000; ++it) {
@@ -339,7 +339,7 @@ TEST_CASE("simd::pack_rgba8 saturates each channel and orders the bytes r, g, b,
 }
 
 TEST_CASE("simd::store_records8, store_records6 and load_vec3 move lanes to and from records") {
-    namespace simd = scanrast::detail::simd;
+    namespace simd = scanrast::fast::simd;
     constexpr int N = simd::width;
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> u(-100.0f, 100.0f);
@@ -413,8 +413,8 @@ TEST_CASE("Renderer: bad input is refused before anything is drawn") {
     // triangles all out of range, a later one with one bad index; the first
     // bad index is named.
     scanrast::Mesh big = scanrast::uv_sphere(96, 192);
-    REQUIRE(big.positions.size() > scanrast::detail::small_draw_vertices);
-    const std::size_t from = 3 * scanrast::detail::triangle_chunk, to = 6 * scanrast::detail::triangle_chunk;
+    REQUIRE(big.positions.size() > scanrast::fast::small_draw_vertices);
+    const std::size_t from = 3 * scanrast::fast::triangle_chunk, to = 6 * scanrast::fast::triangle_chunk;
     REQUIRE(big.indices.size() > to + 3);
     for (std::size_t k = from; k < to; ++k) big.indices[k] = std::uint32_t(big.positions.size() + k);
     big.indices[to + 1] = 4000000000u;

@@ -14,3 +14,8 @@ target_link_libraries(scanrast_tool PRIVATE
   scanrast_warnings
   CLI11::CLI11
   OpenImageIO::OpenImageIO)
+
+# Hashes of every standard scene's colour and depth (smooth, flat, per-pixel
+# Phong; 1 and 2 threads): a refactoring must leave its output unchanged.
+add_executable(scanrast_image_hashes image_hashes.cpp)
+target_link_libraries(scanrast_image_hashes PRIVATE scanrast::scanrast scanrast_warnings)

@@ -10,6 +10,8 @@
 // never wrapped. Triangles that lie wholly outside one plane of the view
 // frustum (|x|, |y| <= w included) are rejected without clipping.
 
+#include "detail/config.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>

@@ -3,6 +3,8 @@
 // (a mesh, framebuffer, matrix, light or material that cannot be drawn)
 // before any pixel changes.
 
+#include "detail/config.hpp"
+
 #include <stdexcept>
 #include <string>
 

@@ -6,6 +6,8 @@
 // holds rows top first: row r holds window y = height - 1 - r, so a buffer
 // goes to an image file as it is.
 
+#include "detail/config.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>

@@ -3,6 +3,8 @@
 // intensities for the ambient, diffuse and specular terms, and distance
 // attenuation 1 / (a + b d + c d^2).
 
+#include "detail/config.hpp"
+
 #include <cmath>
 #include <string>
 #include <string_view>

@@ -19,6 +19,8 @@
 // gives one for a NaN or zero-length input normal) gets no diffuse or
 // specular light: the colour is emission plus the ambient terms.
 
+#include "detail/config.hpp"
+
 #include <cmath>
 #include <limits>
 #include <span>

@@ -4,6 +4,8 @@
 // Programming Techniques Using OpenGL", SIGGRAPH course notes), whose
 // shininess is the specular exponent (the table's fraction x 128).
 
+#include "detail/config.hpp"
+
 #include <array>
 #include <string>
 #include <string_view>

@@ -2,6 +2,8 @@
 // Indexed triangle meshes (32-bit indices, counter-clockwise front faces)
 // and the generators the examples and benchmark scenes use.
 
+#include "detail/config.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <numbers>

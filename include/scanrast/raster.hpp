@@ -9,6 +9,8 @@
 // renormalised), or linearly in screen space as an option; window depth is
 // always linear in screen space.
 
+#include "detail/config.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstdint>

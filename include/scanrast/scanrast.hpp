@@ -3,8 +3,10 @@
 // explicit model of the classic raster pipeline. This header brings in
 // everything but image file I/O (scanrast/io/image.hpp).
 
+#include "detail/config.hpp"
 #include "clip.hpp"
 #include "error.hpp"
+#include "fast/renderer.hpp"
 #include "framebuffer.hpp"
 #include "light.hpp"
 #include "lighting.hpp"
@@ -12,8 +14,9 @@
 #include "mesh.hpp"
 #include "pipeline.hpp"
 #include "raster.hpp"
-#include "renderer.hpp"
+#include "reference.hpp"
 #include "scenes.hpp"
 #include "setup.hpp"
 #include "shading.hpp"
+#include "state.hpp"
 #include "vertex.hpp"

@@ -5,6 +5,8 @@
 // lights in world space, global ambient 0.2, back faces culled, depth LESS,
 // clear to (0, 0, 0, 1) and depth 1.
 
+#include "detail/config.hpp"
+
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -21,7 +23,6 @@
 #include "material.hpp"
 #include "mesh.hpp"
 #include "pipeline.hpp"
-#include "renderer.hpp"
 
 namespace scanrast {
 
@@ -146,7 +147,7 @@ template <class Colour>
 Stats render(const Scene& s, BasicFramebuffer<Colour>& fb, LightingModel model = LightingModel::opengl,
              const Options& options = {}) {
     if constexpr (std::is_same_v<Colour, Rgba8>)
-        if (detail::fast_path_draws(options)) {
+        if (options.path == Path::fast) {
             Renderer r(options.threads);
             return render(s, fb, r, model, options);
         }

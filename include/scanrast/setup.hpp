@@ -15,6 +15,8 @@
 // side), never for right or top edges. On a shared edge exactly one of the
 // two triangles owns each pixel.
 
+#include "detail/config.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>

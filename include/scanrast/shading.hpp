@@ -9,6 +9,8 @@
 // PhongShader is a fragment shader for rasterize(), draw_indexed() and
 // draw_triangles(); draw() uses it for Shading::phong.
 
+#include "detail/config.hpp"
+
 #include <glm/glm.hpp>
 
 #include "lighting.hpp"

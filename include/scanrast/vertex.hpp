@@ -2,6 +2,8 @@
 // The vertex stage: model-view transform to eye space, the normal matrix,
 // lighting in eye space, projection to clip space.
 
+#include "detail/config.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <span>

@@ -2,6 +2,8 @@
 // A 64-byte aligned allocator, so that rows of the buffers start on cache
 // lines and vector loads never straddle one at a row start.
 
+#include "config.hpp"
+
 #include <cstddef>
 #include <new>
 #include <vector>

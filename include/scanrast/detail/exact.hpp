@@ -4,6 +4,8 @@
 // intersect edges of huge triangles with the clip planes without the
 // catastrophic cancellation of a + t (b - a) when a and b are 1e38 apart.
 
+#include "config.hpp"
+
 #include <array>
 #include <cmath>
 #include <cstddef>

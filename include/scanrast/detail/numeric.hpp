@@ -1,6 +1,8 @@
 #pragma once
 // Small numeric helpers shared by the stages.
 
+#include "config.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <string>

@@ -3,6 +3,8 @@
 // writes (PNG, EXR, TIFF, ...; chosen by the file name's extension) and
 // read an image back. This is the only scanrast header that needs OIIO.
 
+#include "../detail/config.hpp"
+
 #include <cstdint>
 #include <memory>
 #include <string>

@@ -10,6 +10,8 @@
 // Depth dump: W x H float32, little-endian, no header, rows BOTTOM first
 // (window row 0 first, as glReadPixels returns them).
 
+#include "../detail/config.hpp"
+
 #include <bit>
 #include <cstdint>
 #include <cstdlib>

@@ -7,6 +7,8 @@
 // double arithmetic, in lanes. Colours agree with the reference within the
 // error of simd::pow.
 
+#include "../detail/config.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -21,10 +23,10 @@
 #include "../mesh.hpp"
 #include "../setup.hpp"
 #include "../vertex.hpp"
-#include "aligned.hpp"
-#include "simd.hpp"
+#include "../detail/aligned.hpp"
+#include "lanes.hpp"
 
-namespace scanrast::detail {
+namespace scanrast::fast {
 
 // One vertex as setup and the rasterizer read it, in 24 bytes: the vertex
 // arrays are the largest thing a frame writes and reads back, and on two
@@ -58,8 +60,8 @@ struct EyeVertex {
 // The vertex stage's output for one draw, padded to whole batches; `eye`
 // only for per-pixel shading.
 struct VertexArrays {
-    aligned_vector<PackedVertex> v;
-    aligned_vector<EyeVertex> eye;
+    detail::aligned_vector<PackedVertex> v;
+    detail::aligned_vector<EyeVertex> eye;
     void resize(std::size_t n, bool per_pixel = false) {
         v.resize(n);
         eye.resize(per_pixel ? n : 0);
@@ -74,7 +76,7 @@ inline std::size_t padded(std::size_t n) noexcept {
 // What the lighting equations need of one light, worked out once per draw
 // (not per batch of vertices or pixels): its vectors normalised, its cone's
 // cosine, the products of its intensities with the material's coefficients.
-struct LightTerms {
+struct PreparedLight {
     bool directional = false, spot = false;
     glm::vec3 position{0.0f};   // eye space (point and spot lights)
     glm::vec3 direction{0.0f};  // towards the light, unit or 0 (directional lights)
@@ -84,10 +86,10 @@ struct LightTerms {
     glm::vec3 ka{0.0f}, kd{0.0f}, ks{0.0f};  // coefficient(material, light) of each term
 };
 
-inline std::vector<LightTerms> light_terms(const Material& m, const std::vector<Light>& lights) {
-    std::vector<LightTerms> out;
+inline std::vector<PreparedLight> prepare_lights(const Material& m, const std::vector<Light>& lights) {
+    std::vector<PreparedLight> out;
     for (const Light& light : lights) {
-        LightTerms t;
+        PreparedLight t;
         t.directional = light.is_directional();
         t.spot = !t.directional && light.is_spot();
         t.position = glm::vec3(light.position);
@@ -119,7 +121,7 @@ struct VertexUniforms {
     Material material;
     glm::vec3 global_ambient{0.2f};
     std::vector<Light> lights;       // eye space
-    std::vector<LightTerms> terms;   // light_terms(material, lights): what illuminate reads
+    std::vector<PreparedLight> lights_prepared;  // prepare_lights(material, lights): what illuminate reads
 };
 
 namespace lanes {
@@ -188,7 +190,7 @@ inline void illuminate(const VertexUniforms& u, const V3 (&p)[K], const V3 (&n)[
     unit_or_zero(view);
     for (int j = 0; j < K; ++j)  // the eye itself: look along +z
         view[j].z = simd::select(dot(view[j], view[j]) == zero, one, view[j].z);
-    for (const LightTerms& light : u.terms) {
+    for (const PreparedLight& light : u.lights_prepared) {
         V3 l[K];
         F k[K];  // attenuation x spot
         if (light.directional) {
@@ -438,4 +440,4 @@ inline std::uint32_t fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u
     return any;
 }
 
-}  // namespace scanrast::detail
+}  // namespace scanrast::fast

@@ -6,6 +6,8 @@
 // overrides it, e.g. to test a narrower width on a wider machine. The fast
 // path is written once over these types; the choice changes no public type.
 
+#include "../detail/config.hpp"
+
 #include <bit>
 #include <cmath>
 #include <cstddef>
@@ -59,7 +61,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
-namespace scanrast::detail::simd {
+namespace scanrast::fast::simd {
 
 inline constexpr int width = SCANRAST_SIMD_WIDTH;
 inline constexpr int double_width = width > 1 ? width / 2 : 1;
@@ -830,7 +832,7 @@ inline F pow(F x, F y) {
 // log2 error times y plus the exp2 error); the tests hold pow to it.
 inline constexpr float pow_relative_error_bound = 2e-5f;
 
-}  // namespace scanrast::detail::simd
+}  // namespace scanrast::fast::simd
 
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop

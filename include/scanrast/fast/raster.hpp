@@ -8,6 +8,8 @@
 // (as row_span) and walk it in lanes, with masks only at the span ends.
 // Attributes come from barycentrics in float lanes.
 
+#include "../detail/config.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -16,8 +18,8 @@
 #include "../framebuffer.hpp"
 #include "../raster.hpp"
 #include "../setup.hpp"
-#include "fast_vertex.hpp"
-#include "simd.hpp"
+#include "vertex.hpp"
+#include "lanes.hpp"
 
 // The per-pixel helpers of the span loops must be inlined into them: a call
 // passes the lanes through memory (and GCC's choice depends on the size of
@@ -28,7 +30,7 @@
 #define SCANRAST_LANE_INLINE inline
 #endif
 
-namespace scanrast::detail {
+namespace scanrast::fast {
 
 // A triangle as the band rasterizer takes it: counter-clockwise, snapped,
 // with its vertex attributes.
@@ -418,8 +420,8 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
     // Not std::minmax of a list: in a large translation unit GCC calls it out of line.
     const std::int64_t xmin = std::min(t.x[0], std::min(t.x[1], t.x[2])), xmax = std::max(t.x[0], std::max(t.x[1], t.x[2]));
     const std::int64_t ymin = std::min(t.y[0], std::min(t.y[1], t.y[2])), ymax = std::max(t.y[0], std::max(t.y[1], t.y[2]));
-    const PixelRect box = intersect({int(ceil_div(xmin, subpixel_one)), int(ceil_div(ymin, subpixel_one)),
-                                     int(floor_div(xmax, subpixel_one)) + 1, int(floor_div(ymax, subpixel_one)) + 1},
+    const PixelRect box = intersect({int(detail::ceil_div(xmin, subpixel_one)), int(detail::ceil_div(ymin, subpixel_one)),
+                                     int(detail::floor_div(xmax, subpixel_one)) + 1, int(detail::floor_div(ymax, subpixel_one)) + 1},
                                     bt.clip);
     if (box.empty()) return counts;
     if (xmax - xmin <= small_triangle_extent && ymax - ymin <= small_triangle_extent) {
@@ -511,4 +513,4 @@ inline ShadeCounts rasterize_band(const FastTriangle& t, const RasterState& s, c
     return with_depth_func(s, [&](auto func) { return rasterize_band_impl<decltype(func)::value>(t, s, provoking, bt, lit); });
 }
 
-}  // namespace scanrast::detail
+}  // namespace scanrast::fast

@@ -1,65 +1,35 @@
 #pragma once
-// The fast path: the same stages as the reference, over SIMD lanes and
-// threads, for RGBA8 framebuffers.
-//
-//   draw(mesh, pipeline)  queues a draw (checked at once, as draw() checks)
-//   clear(colour, depth)  queues a clear
-//   flush(framebuffer)    runs them all:
-//     1. geometry, one task per small draw or per chunk of triangles of a
-//        large one: the vertex stage in batches of simd::width vertices for
-//        the vertices the task's triangles index (each vertex chunk lit once,
-//        by the first task to reach it), then, while those are in cache,
-//        assembly, cull & clip, the facing test and binning into bands of rows
-//     2. per band (one thread each, any order): the clear, then every
-//        triangle of every chunk in submission order
-//
-// Each pixel is written by one band, in submission order, from values that
-// do not depend on the thread that computed them: the image is the same bit
-// for bit for any thread count. Coverage is the reference's, pixel for
-// pixel; colour agrees within 1/255 and depth within 1e-6.
+// The fast path's geometry stage: the vertex stage for the vertex chunks a
+// task's triangles reach (each lit once, by the first task to claim it),
+// then, while those vertices are in cache, assembly (indices checked), cull
+// & clip, the facing test and binning into bands of rows. A band's bin is a
+// list of 32-bit entries in submission order, which band.hpp draws.
 
 #include <algorithm>
 #include <atomic>
 #include <bit>
-#include <chrono>
 #include <cstdint>
-#include <cstring>
 #include <memory>
-#include <optional>
-#include <span>
 #include <thread>
 #include <vector>
 
-#include <glm/glm.hpp>
+#include "../clip.hpp"
+#include "../detail/config.hpp"
+#include "../mesh.hpp"
+#include "../setup.hpp"
+#include "../state.hpp"
+#include "lanes.hpp"
+#include "raster.hpp"
+#include "threads.hpp"
+#include "vertex.hpp"
 
-#include "clip.hpp"
-#include "detail/fast_group.hpp"
-#include "detail/fast_raster.hpp"
-#include "detail/fast_vertex.hpp"
-#include "detail/numeric.hpp"
-#include "detail/thread_pool.hpp"
-#include "framebuffer.hpp"
-#include "mesh.hpp"
-#include "pipeline.hpp"
-
-namespace scanrast {
-
-namespace detail {
+namespace scanrast::fast {
 
 inline constexpr int band_shift = 5;
 inline constexpr int band_rows = 1 << band_shift;    // rows of one band: its colour and depth stay in L2
 inline constexpr std::size_t vertex_chunk = 1024;   // vertices a task lights at once (a multiple of every simd width)
 inline constexpr std::size_t triangle_chunk = 8192;  // triangles per binning task
 inline constexpr std::size_t small_draw_vertices = 16384;  // a draw lit and binned by one task
-inline constexpr std::size_t prefetch_distance = 8;  // triangles of a band between a prefetch and its use
-
-inline void prefetch(const void* p) noexcept {
-#if defined(__GNUC__)
-    __builtin_prefetch(p);
-#else
-    (void)p;
-#endif
-}
 
 // Which vertex chunks of a large draw are lit: 0 not yet, 1 being lit by
 // some task, 2 lit, its outcodes' or in `code`.
@@ -270,25 +240,6 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
         any_culled |= s == SetupStatus::culled;
     }
     ++(any_visible ? c.stats.rasterized : any_culled ? c.stats.culled : c.stats.degenerate);
-}
-
-// A folded clipped polygon into the rows of one band, as the reference draws it.
-inline void rasterize_folded(const FoldedPolygon& f, const FastDraw& d, const BandTarget& bt, ShadeCounts& counts) {
-    FragmentCounts n;
-    Rgba8* colour = reinterpret_cast<Rgba8*>(bt.colour);
-    const auto visit_with = [&](auto&& shade) {
-        for_each_folded_pixel(f, bt.clip, [&](const TriangleSetup& t, int px, int py) {
-            const std::size_t at = std::size_t(bt.height - 1 - py) * std::size_t(bt.width) + std::size_t(px);
-            shade_pixel(t, d.raster, shade, px, py, bt.depth[at], colour[at], n);
-        });
-    };
-    if (d.uniforms.per_pixel)
-        visit_with(PhongShader{LightingEnvironment{d.uniforms.lights, d.uniforms.global_ambient, d.uniforms.model},
-                               &d.uniforms.material});
-    else
-        visit_with(InterpolatedColour{});
-    counts.fragments += n.fragments;
-    counts.passed += n.passed;
 }
 
 // bin_mesh_triangle for the lanes set in `lanes`: triangles at + lane of
@@ -534,292 +485,4 @@ inline std::uint32_t light_indexed(FastDraw& d, std::size_t begin, std::size_t e
     return code;
 }
 
-}  // namespace detail
-
-// Where the last flush() spent its time (wall clock, milliseconds): the
-// vertex stage and binning (one stage, see above), and the bands.
-struct FlushTimings {
-    double geometry_ms = 0, raster_ms = 0;
-};
-
-// Reusable state of the fast path: worker threads and scratch memory, kept
-// from frame to frame.
-class Renderer {
-public:
-    // `threads` in all (the caller's included); 0 means one per hardware thread.
-    explicit Renderer(int threads = 1)
-        : pool_(threads > 0 ? threads : std::max(1, int(std::thread::hardware_concurrency()))) {}
-
-    int threads() const noexcept { return pool_.size(); }
-    const FlushTimings& last_timings() const noexcept { return timings_; }
-
-    // Queues a clear of the whole framebuffer (done band by band in flush).
-    void clear(glm::vec4 colour, float depth = 1.0f) {
-        if (!draws_used_) {
-            clear_colour_ = colour;
-            clear_depth_ = depth;
-        } else {
-            pending_clear_after_draws_ = true;  // a clear after draws: flush order matters
-            clear_colour_ = colour;
-            clear_depth_ = depth;
-        }
-        has_clear_ = true;
-    }
-
-    // Queues a draw; checks it as draw() does (throws scanrast::error before
-    // anything changes). `mesh` must stay alive until flush().
-    void draw(const Mesh& mesh, const Pipeline& p) {
-        validate_structure(mesh, p.lighting);  // the index values are checked by flush()
-        validate(p);
-        if (pending_clear_after_draws_) throw error("Renderer: clear() after draw() needs a flush() in between");
-        if (draws_used_ == draws_.size()) draws_.push_back(std::make_unique<detail::FastDraw>());
-        detail::FastDraw& d = *draws_[draws_used_++];
-        d.mesh = &mesh;
-        const VertexTransform t({p.model, p.view, p.projection});
-        d.uniforms.mvp = t.model_view_projection;
-        d.uniforms.model_view = t.model_view;
-        d.uniforms.normal = t.normal;
-        d.uniforms.lighting = p.lighting;
-        d.uniforms.per_pixel = p.lighting && p.options.shading == Shading::phong;
-        d.uniforms.model = p.lighting_model;
-        d.uniforms.material = p.material;
-        d.uniforms.global_ambient = p.global_ambient;
-        d.uniforms.lights = eye_space_lights(p);
-        d.uniforms.terms = detail::light_terms(d.uniforms.material, d.uniforms.lights);
-        d.raster = p.options.raster_state();
-        if (d.raster.shading == Shading::phong) d.raster.shading = Shading::gouraud;  // unlit: as draw() does
-        d.cull = p.options.cull;
-        d.front_face = p.options.front_face;
-        viewports_.resize(draws_used_);
-        viewports_[draws_used_ - 1] = p.options.viewport;
-    }
-
-    // Runs the queued clear and draws into fb and empties the queue.
-    Stats flush(Framebuffer& fb) {
-        const int width = fb.width(), height = fb.height();
-        const int bands = (height + detail::band_rows - 1) / detail::band_rows;
-        // Viewports depend on the framebuffer: check them all before any work.
-        for (std::size_t i = 0; i < draws_used_; ++i) {
-            detail::FastDraw& d = *draws_[i];
-            const Viewport v = viewports_[i].value_or(Viewport{0, 0, width, height});
-            try {
-                validate(v);
-            } catch (...) {
-                draws_used_ = 0;  // the queue is dropped with the error, as after any failed flush
-                has_clear_ = pending_clear_after_draws_ = false;
-                throw;
-            }
-            d.uniforms.viewport = v;
-            d.uniforms.volume = clip_volume(v.x, v.y, v.width, v.height);
-            d.vertices.resize(detail::padded(d.mesh->positions.size()), d.uniforms.per_pixel);
-        }
-        // The triangle chunks (binning tasks) of every draw.
-        std::size_t nchunks = 0;
-        for (std::size_t i = 0; i < draws_used_; ++i)
-            nchunks += (draws_[i]->mesh->triangle_count() + detail::triangle_chunk - 1) / detail::triangle_chunk;
-        if (chunks_.size() < nchunks) chunks_.resize(nchunks);
-        chunk_scissor_.resize(nchunks);
-        std::vector<std::size_t> first_chunk(draws_used_ + 1, 0);
-        for (std::size_t i = 0, c = 0; i < draws_used_; ++i) {
-            first_chunk[i] = c;
-            const PixelRect scissor = detail::scissor_of(draws_[i]->uniforms.viewport, width, height);
-            const std::size_t n = draws_[i]->mesh->triangle_count();
-            for (std::size_t b = 0; b < n; b += detail::triangle_chunk, ++c) {
-                detail::TriChunk& ch = chunks_[c];
-                ch.draw = draws_[i].get();
-                ch.begin = b;
-                ch.end = std::min(n, b + detail::triangle_chunk);
-                ch.records.clear();
-                ch.bins.resize(std::size_t(bands));
-                for (auto& bin : ch.bins) bin.clear();
-                ch.pool.v.clear();
-                ch.pool.eye.clear();
-                ch.folds.clear();
-                ch.stats = {};
-                ch.bad_index = SIZE_MAX;
-                chunk_scissor_[c] = scissor;
-            }
-        }
-        first_chunk[draws_used_] = nchunks;
-        const auto t0 = std::chrono::steady_clock::now();
-        // 1. Vertex stage and binning, one task per small draw (lit, then
-        // binned while its vertices are in this core's cache) or per triangle
-        // chunk of a large draw: the chunk lights the vertex chunks its
-        // indices reach that no task has lit yet, then bins its triangles
-        // from the cache. A vertex chunk is lit by one task, whichever claims
-        // it first; the others wait for it.
-        struct GeometryTask {
-            std::size_t draw, chunk;  // chunk: SIZE_MAX for a small draw's task
-        };
-        std::vector<GeometryTask> tasks;
-        for (std::size_t i = 0; i < draws_used_; ++i) {
-            detail::FastDraw& d = *draws_[i];
-            const std::size_t n = d.mesh->positions.size();
-            if (n <= detail::small_draw_vertices) {
-                tasks.push_back({i, SIZE_MAX});
-                continue;
-            }
-            d.lit.reset(n);
-            for (std::size_t c = first_chunk[i]; c < first_chunk[i + 1]; ++c) tasks.push_back({i, c});
-        }
-        pool_.parallel_for(tasks.size(), [&](std::size_t k) {
-            const GeometryTask& task = tasks[k];
-            detail::FastDraw& d = *draws_[task.draw];
-            if (task.chunk == SIZE_MAX) {
-                const std::uint32_t code = detail::fast_vertex_stage(*d.mesh, d.uniforms, 0, d.mesh->positions.size(), d.vertices);
-                for (std::size_t c = first_chunk[task.draw]; c < first_chunk[task.draw + 1]; ++c)
-                    detail::bin_chunk(chunks_[c], chunk_scissor_[c], bands, code);
-                return;
-            }
-            detail::TriChunk& ch = chunks_[task.chunk];
-            const std::uint32_t code = detail::light_indexed(d, ch.begin, ch.end);
-            detail::bin_chunk(ch, chunk_scissor_[task.chunk], bands, code);
-        });
-        for (std::size_t c = 0; c < nchunks; ++c)
-            if (chunks_[c].bad_index != SIZE_MAX) {
-                const Mesh& m = *chunks_[c].draw->mesh;
-                draws_used_ = 0;
-                has_clear_ = pending_clear_after_draws_ = false;
-                throw index_error(m.indices[chunks_[c].bad_index], chunks_[c].bad_index, m.positions.size());
-            }
-        const auto t1 = std::chrono::steady_clock::now();
-        // 2. Bands.
-        std::vector<detail::ShadeCounts> band_counts(static_cast<std::size_t>(bands));
-        std::uint32_t* colour = reinterpret_cast<std::uint32_t*>(fb.colour_pixels().data());
-        float* depth = fb.depth_values().data();
-        Rgba8 clear_px = to_rgba8(clear_colour_);
-        std::uint32_t clear_value;
-        std::memcpy(&clear_value, &clear_px, 4);
-        pool_.parallel_for(std::size_t(bands), [&](std::size_t b) {
-            // Counted here and stored once: neighbouring bands' counts share a
-            // cache line, and threads updating them per triangle would fight over it.
-            detail::ShadeCounts counts;
-            const int y0 = int(b) * detail::band_rows, y1 = std::min(height, y0 + detail::band_rows);
-            if (has_clear_) {
-                // Window rows [y0, y1) are memory rows [H - y1, H - y0).
-                const std::size_t from = std::size_t(height - y1) * std::size_t(width);
-                const std::size_t to = std::size_t(height - y0) * std::size_t(width);
-                std::uint32_t depth_bits;
-                std::memcpy(&depth_bits, &clear_depth_, 4);
-                detail::fill_words(colour + from, clear_value, to - from);
-                detail::fill_words(depth + from, depth_bits, to - from);
-            }
-            for (std::size_t c = 0; c < nchunks; ++c) {
-                const detail::TriChunk& ch = chunks_[c];
-                const PixelRect clip = intersect(chunk_scissor_[c], {0, y0, width, y1});
-                const detail::BandTarget bt{colour, depth, width, height, clip};
-                const detail::FastDraw& draw = *ch.draw;
-                const detail::VertexUniforms* lit = draw.uniforms.per_pixel ? &draw.uniforms : nullptr;
-                // In locals: the pixel stores below could otherwise be taken to change them.
-                const std::uint32_t* bin = ch.bins[b].data();
-                const std::size_t bin_size = ch.bins[b].size();
-                const detail::PackedVertex* mesh_vertices = draw.vertices.v.data();
-                const std::uint32_t* indices = draw.mesh->indices.data();
-                for (std::size_t i = 0; i < bin_size; ++i) {
-                    // The vertices of a triangle a few ahead are fetched while this one is drawn:
-                    // the band reads them in an order the hardware cannot guess.
-                    if (i + detail::prefetch_distance < bin_size) {
-                        const std::uint32_t ahead = bin[i + detail::prefetch_distance];
-                        if ((ahead & 3u) == detail::record_mesh) {
-                            const std::uint32_t* v = indices + 3 * (ch.begin + (ahead >> 8));
-                            for (int k = 0; k < 3; ++k) detail::prefetch(mesh_vertices + v[k]);
-                        }
-                    }
-                    if (detail::group_rasterizer && !lit && (bin[i] & detail::record_tiny)) {
-                        // A run of tiny triangles: drawn 16 lanes at a time, a lane per
-                        // 4 x 4 part of a box.
-                        detail::TriangleGroup group;
-                        std::size_t n = 0;
-                        for (; i + n < bin_size; ++n) {
-                            const std::uint32_t e = bin[i + n];
-                            if (!(e & detail::record_tiny)) break;
-                            const int columns = e & detail::record_wide ? 2 : 1;
-                            const int rows = e & detail::record_tall ? 2 : 1;
-                            if (group.n + columns * rows > detail::group_size) break;
-                            const detail::TriRecord r = detail::binned(ch, indices, e);
-                            for (int py = 0; py < rows; ++py)
-                                for (int px = 0; px < columns; ++px) {
-                                    for (int k = 0; k < 3; ++k) group.index[k][group.n] = r.v[k];
-                                    group.slot[group.n] = r.flags >> 2 & 3u;
-                                    group.part[group.n] = std::uint32_t(px | py << 1);
-                                    ++group.n;
-                                }
-                        }
-                        if (group.n >= detail::min_group) {
-                            for (int j = group.n; j < detail::group_size; ++j) {
-                                for (int k = 0; k < 3; ++k) group.index[k][j] = group.index[k][0];
-                                group.slot[j] = group.slot[0], group.part[j] = 0;
-                            }
-                            detail::rasterize_group(mesh_vertices, group, draw.raster, bt, counts);
-                            i += n - 1;
-                            continue;
-                        }
-                    }
-                    const detail::TriRecord rec = detail::binned(ch, indices, bin[i]);
-                    const std::uint32_t kind = rec.flags & 3u;
-                    if (kind == detail::record_folded) {
-                        detail::rasterize_folded(ch.folds[rec.v[0]], draw, bt, counts);
-                        continue;
-                    }
-                    const detail::VertexArrays& s = kind == detail::record_pool ? ch.pool : draw.vertices;
-                    float provoking[3];
-                    detail::colour_of(s.v[rec.v[rec.flags >> 2 & 3u]], provoking);
-                    if (!lit && detail::rasterize_tiny(s.v[rec.v[0]], s.v[rec.v[1]], s.v[rec.v[2]], draw.raster,
-                                                       provoking, bt, counts))
-                        continue;
-                    detail::FastTriangle t;
-                    for (int k = 0; k < 3; ++k) {
-                        const std::uint32_t j = rec.v[k];
-                        const detail::PackedVertex& pv = s.v[j];
-                        t.x[k] = pv.x, t.y[k] = pv.y, t.z[k] = pv.z, t.inv_w[k] = pv.inv_w;
-                        t.r[k] = detail::from_unorm16(pv.colour[0]), t.g[k] = detail::from_unorm16(pv.colour[1]),
-                        t.b[k] = detail::from_unorm16(pv.colour[2]);
-                        if (lit) {
-                            const detail::EyeVertex& e = s.eye[j];
-                            const float a[6] = {e.px, e.py, e.pz, e.nx, e.ny, e.nz};
-                            for (int q = 0; q < 6; ++q) t.eye[q][k] = a[q];
-                        }
-                    }
-                    const detail::ShadeCounts n = detail::rasterize_band(t, draw.raster, provoking, bt, lit);
-                    counts.fragments += n.fragments;
-                    counts.passed += n.passed;
-                }
-            }
-            band_counts[b] = counts;
-        });
-        const auto t2 = std::chrono::steady_clock::now();
-        const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
-        timings_ = {ms(t1 - t0), ms(t2 - t1)};
-        Stats total;
-        for (std::size_t c = 0; c < nchunks; ++c) total += chunks_[c].stats;
-        for (const detail::ShadeCounts& n : band_counts) {
-            total.fragments_shaded += n.fragments;
-            total.fragments_passed += n.passed;
-        }
-        draws_used_ = 0;
-        has_clear_ = pending_clear_after_draws_ = false;
-        return total;
-    }
-
-private:
-    detail::ThreadPool pool_;
-    std::vector<std::unique_ptr<detail::FastDraw>> draws_;
-    std::vector<std::optional<Viewport>> viewports_;
-    std::size_t draws_used_ = 0;
-    std::vector<detail::TriChunk> chunks_;
-    std::vector<PixelRect> chunk_scissor_;
-    bool has_clear_ = false, pending_clear_after_draws_ = false;
-    glm::vec4 clear_colour_{0.0f, 0.0f, 0.0f, 1.0f};
-    float clear_depth_ = 1.0f;
-    FlushTimings timings_;
-};
-
-namespace detail {
-inline Stats draw_fast(Framebuffer& fb, const Mesh& mesh, const Pipeline& p) {
-    Renderer r(p.options.threads);
-    r.draw(mesh, p);
-    return r.flush(fb);
-}
-}  // namespace detail
-
-}  // namespace scanrast
+}  // namespace scanrast::fast

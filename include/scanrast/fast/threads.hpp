@@ -9,6 +9,8 @@
 // while before it sleeps, so that the next finds it awake instead of paying
 // for a wake-up through the kernel.
 
+#include "../detail/config.hpp"
+
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -22,7 +24,7 @@
 #include <immintrin.h>
 #endif
 
-namespace scanrast::detail {
+namespace scanrast::fast {
 
 inline void spin_pause() noexcept {
 #if defined(__x86_64__) || defined(__i386__) || defined(_M_X64)
@@ -126,4 +128,4 @@ private:
     bool spin_ = true;
 };
 
-}  // namespace scanrast::detail
+}  // namespace scanrast::fast

@@ -13,13 +13,15 @@
 // are written in rounds, an earlier one before a later one, so each pixel
 // sees its fragments in submission order.
 
+#include "../detail/config.hpp"
+
 #include <bit>
 #include <cstdint>
 
-#include "fast_raster.hpp"
-#include "simd.hpp"
+#include "raster.hpp"
+#include "lanes.hpp"
 
-namespace scanrast::detail {
+namespace scanrast::fast {
 
 #if SCANRAST_SIMD_WIDTH == 16 && defined(__AVX512CD__) && defined(__AVX512VL__)
 inline constexpr bool group_rasterizer = true;
@@ -184,4 +186,4 @@ inline void rasterize_group(const PackedVertex*, const TriangleGroup&, const Ras
                             ShadeCounts&) {}  // never called: group_rasterizer is false
 #endif
 
-}  // namespace scanrast::detail
+}  // namespace scanrast::fast

@@ -1,0 +1,122 @@
+#pragma once
+// The state of a draw: which path runs it (Options::path), the fixed-function
+// state every stage reads (Options), the lit mesh's matrices, lights and
+// material (Pipeline), and what happened to the triangles (Stats). Read once
+// per draw; both paths take the same state and give the same Stats.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "detail/config.hpp"
+#include "detail/numeric.hpp"
+#include "framebuffer.hpp"
+#include "light.hpp"
+#include "lighting.hpp"
+#include "material.hpp"
+#include "raster.hpp"
+#include "setup.hpp"
+
+namespace scanrast {
+
+// Which implementation of the stages draws: the readable scalar reference
+// (one triangle, one pixel at a time) or the fast path (SIMD lanes and
+// threads, fast/) with the same coverage. The fast path draws into
+// RGBA8 framebuffers (flat, Gouraud or per-pixel Phong shading); float
+// framebuffers are drawn by the reference whatever is asked.
+enum class Path { reference, fast };
+
+struct Options {
+    Path path = Path::fast;
+    int threads = 1;  // fast path: threads in all; 0 = one per hardware thread
+    CullMode cull = CullMode::back;
+    FrontFace front_face = FrontFace::ccw;
+    bool depth_test = true;
+    DepthFunc depth_func = DepthFunc::less;
+    bool depth_write = true;
+    Shading shading = Shading::gouraud;  // flat takes the last vertex's colour (GL's provoking vertex)
+    Interpolation interpolation = Interpolation::perspective;
+    std::optional<Viewport> viewport;  // default: the whole framebuffer
+
+    RasterState raster_state() const noexcept {
+        return {depth_test, depth_func, depth_write, shading, interpolation};
+    }
+};
+
+// What one draw did. triangles_in = dropped_non_finite + outside + culled +
+// degenerate + rasterized; `clipped` counts those that needed clipping.
+struct Stats {
+    std::uint64_t triangles_in = 0;
+    std::uint64_t dropped_non_finite = 0;  // a NaN or infinite clip-space coordinate
+    std::uint64_t outside = 0;             // wholly outside the view volume (behind the eye, ...)
+    std::uint64_t clipped = 0;
+    std::uint64_t culled = 0;      // facing
+    std::uint64_t degenerate = 0;  // zero area after snapping
+    std::uint64_t rasterized = 0;
+    std::uint64_t fragments_shaded = 0;  // covered pixels
+    std::uint64_t fragments_passed = 0;  // of those, passing the depth test
+
+    Stats& operator+=(const Stats& o) noexcept {
+        triangles_in += o.triangles_in;
+        dropped_non_finite += o.dropped_non_finite;
+        outside += o.outside;
+        clipped += o.clipped;
+        culled += o.culled;
+        degenerate += o.degenerate;
+        rasterized += o.rasterized;
+        fragments_shaded += o.fragments_shaded;
+        fragments_passed += o.fragments_passed;
+        return *this;
+    }
+};
+
+// The state of a draw of a lit mesh. Lights are given in world space (as
+// OpenGL takes them with the view matrix loaded) and moved to eye space once.
+struct Pipeline {
+    glm::mat4 model{1.0f};
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    std::vector<Light> lights;
+    Material material{};
+    LightingModel lighting_model = LightingModel::opengl;
+    glm::vec3 global_ambient{0.2f, 0.2f, 0.2f};
+    bool lighting = true;  // off: the mesh's vertex colours, or the material's diffuse colour
+    Options options{};
+};
+
+namespace detail {
+
+inline Viewport viewport_of(const Options& o, int width, int height) {
+    const Viewport v = o.viewport.value_or(Viewport{0, 0, width, height});
+    validate(v);
+    return v;
+}
+
+inline PixelRect scissor_of(const Viewport& v, int width, int height) noexcept {
+    return intersect({v.x, v.y, v.x + v.width, v.y + v.height}, {0, 0, width, height});
+}
+
+}  // namespace detail
+
+// Throws scanrast::error for anything in the pipeline state that cannot be drawn.
+inline void validate(const Pipeline& p) {
+    detail::require_finite(p.model, "model matrix");
+    detail::require_finite(p.view, "view matrix");
+    detail::require_finite(p.projection, "projection matrix");
+    if (!detail::all_finite(p.global_ambient)) throw error("global ambient is not finite");
+    validate(p.material);
+    for (std::size_t i = 0; i < p.lights.size(); ++i) validate(p.lights[i], "light " + std::to_string(i));
+}
+
+// The lights of a pipeline in eye space.
+inline std::vector<Light> eye_space_lights(const Pipeline& p) {
+    std::vector<Light> eye;
+    eye.reserve(p.lights.size());
+    for (const Light& l : p.lights) eye.push_back(to_eye_space(l, p.view));
+    return eye;
+}
+
+}  // namespace scanrast
