@@ -18,22 +18,6 @@ using namespace gallery;
 
 namespace {
 
-// A rectangle light: centre, two edge vectors, n x n point lights at the
-// centres of the grid's cells, each with 1/n^2 of the intensity.
-std::vector<Light> area_light(glm::vec3 centre, glm::vec3 edge_u, glm::vec3 edge_v, int n, glm::vec3 colour,
-                              glm::vec3 ambient, Attenuation k) {
-    std::vector<Light> lights;
-    const float share = 1.0f / float(n * n);
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            const float u = (float(i) + 0.5f) / float(n) - 0.5f, v = (float(j) + 0.5f) / float(n) - 0.5f;
-            Light l = point_light(centre + u * edge_u + v * edge_v, share * colour, k);
-            l.ambient = share * ambient;
-            lights.push_back(l);
-        }
-    return lights;
-}
-
 struct Marker {
     glm::vec3 at;
     bool rectangle = false;

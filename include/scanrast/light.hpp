@@ -1,11 +1,13 @@
 #pragma once
 // Light sources: point, directional and spot lights with separate RGB
 // intensities for the ambient, diffuse and specular terms, and distance
-// attenuation 1 / (a + b d + c d^2).
+// attenuation 1 / (a + b d + c d^2); an area light as a grid of point lights.
 
 #include <cmath>
+#include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -64,6 +66,17 @@ inline Light spot_light(glm::vec3 position, glm::vec3 direction, float cutoff_de
                  .spot_cutoff = cutoff_degrees};
 }
 
+namespace detail {
+// What is wrong with attenuation coefficients, or nullptr: validate() and
+// area_light() report the same conditions.
+inline const char* attenuation_problem(const Attenuation& k) noexcept {
+    if (!std::isfinite(k.constant) || !std::isfinite(k.linear) || !std::isfinite(k.quadratic)) return "is not finite";
+    if (k.constant < 0.0f || k.linear < 0.0f || k.quadratic < 0.0f) return "has a negative coefficient";
+    if (k.constant == 0.0f && k.linear == 0.0f && k.quadratic == 0.0f) return "is all zero";
+    return nullptr;
+}
+}  // namespace detail
+
 // Throws scanrast::error naming the light and the first bad field: a NaN or
 // infinity anywhere, a position with w other than 0 or 1, a negative
 // attenuation coefficient or all three zero, a spot exponent outside
@@ -75,17 +88,54 @@ inline void validate(const Light& l, std::string_view where = "light") {
     if (!detail::all_finite(l.ambient)) fail(".ambient is not finite");
     if (!detail::all_finite(l.diffuse)) fail(".diffuse is not finite");
     if (!detail::all_finite(l.specular)) fail(".specular is not finite");
-    const Attenuation& k = l.attenuation;
-    if (!std::isfinite(k.constant) || !std::isfinite(k.linear) || !std::isfinite(k.quadratic))
-        fail(".attenuation is not finite");
-    if (k.constant < 0.0f || k.linear < 0.0f || k.quadratic < 0.0f) fail(".attenuation has a negative coefficient");
-    if (k.constant == 0.0f && k.linear == 0.0f && k.quadratic == 0.0f) fail(".attenuation is all zero");
+    if (const char* why = detail::attenuation_problem(l.attenuation)) fail(std::string(".attenuation ") + why);
     if (!detail::all_finite(l.spot_direction)) fail(".spot_direction is not finite");
     if (!std::isfinite(l.spot_exponent) || l.spot_exponent < 0.0f || l.spot_exponent > 128.0f)
         fail(".spot_exponent must be in [0, 128]");
     if (!(l.spot_cutoff == 180.0f || (l.spot_cutoff >= 0.0f && l.spot_cutoff <= 90.0f)))
         fail(".spot_cutoff must be in [0, 90] or 180");
     if (l.is_spot() && glm::dot(l.spot_direction, l.spot_direction) == 0.0f) fail(".spot_direction is zero");
+}
+
+// An area light: the rectangle centre +- edge_u / 2 +- edge_v / 2 (any
+// parallelogram works alike), sampled as n x n point lights (n =
+// samples_per_side) at the centres of its grid cells, the midpoint rule, each
+// with 1 / n^2 of colour and ambient, so that far from the rectangle it lights
+// like one point light of that colour. It returns the point lights rather than a light of a
+// new kind so that the lighting equations, validate() and to_eye_space() need
+// no new case; the cost is n^2 lights per area light.
+// Throws scanrast::error naming the parameter: samples_per_side < 1, a NaN or
+// infinity, a zero-area rectangle (zero or parallel edges: no area to spread
+// the light over, most likely a mistake), attenuation that validate() rejects,
+// or a rectangle reaching beyond the float range.
+inline std::vector<Light> area_light(glm::vec3 centre, glm::vec3 edge_u, glm::vec3 edge_v, int samples_per_side,
+                                     glm::vec3 colour, glm::vec3 ambient = glm::vec3(0.0f), Attenuation k = {}) {
+    const auto fail = [](const std::string& why) { throw error("area_light: " + why); };
+    if (samples_per_side < 1) fail("samples_per_side must be at least 1, not " + std::to_string(samples_per_side));
+    if (!detail::all_finite(centre)) fail("centre is not finite");
+    if (!detail::all_finite(edge_u)) fail("edge_u is not finite");
+    if (!detail::all_finite(edge_v)) fail("edge_v is not finite");
+    if (!detail::all_finite(colour)) fail("colour is not finite");
+    if (!detail::all_finite(ambient)) fail("ambient is not finite");
+    // In double the cross product of floats is 0 only for parallel edges: no underflow of a tiny rectangle.
+    if (glm::cross(glm::dvec3(edge_u), glm::dvec3(edge_v)) == glm::dvec3(0.0))
+        fail("edge_u and edge_v span no area (zero or parallel)");
+    if (const char* why = detail::attenuation_problem(k)) fail(std::string("k (attenuation) ") + why);
+    const std::size_t n = std::size_t(samples_per_side);
+    const float side = float(samples_per_side);
+    const float share = 1.0f / (side * side);
+    std::vector<Light> lights;
+    lights.reserve(n * n);
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < n; ++j) {
+            // Cell centres in (-1/2, 1/2), symmetric about 0.
+            const float u = (float(i) + 0.5f) / side - 0.5f, v = (float(j) + 0.5f) / side - 0.5f;
+            Light l = point_light(centre + u * edge_u + v * edge_v, share * colour, k);
+            l.ambient = share * ambient;
+            if (!detail::all_finite(l.position)) fail("centre + edges/2 overflows the float range");
+            lights.push_back(l);
+        }
+    return lights;
 }
 
 // The light as seen from eye space: position by the view matrix, the spot
