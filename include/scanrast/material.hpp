@@ -166,11 +166,20 @@ inline constexpr std::array<Named, 19> table{{
     {"black rubber", black_rubber},
 }};
 
-// Looks a material up by its table name; throws scanrast::error if unknown.
+// Looks a material up by its table name ("polished gold") or the spelling of
+// its constant ("polished_gold"); throws scanrast::error if unknown.
 inline Material by_name(std::string_view name) {
+    const auto same = [](std::string_view table_name, std::string_view given) {
+        if (table_name.size() != given.size()) return false;
+        for (std::size_t i = 0; i < given.size(); ++i)
+            if (table_name[i] != (given[i] == '_' ? ' ' : given[i])) return false;
+        return true;
+    };
     for (const Named& n : table)
-        if (n.name == name) return n.material;
-    throw error("unknown material '" + std::string(name) + "'");
+        if (same(n.name, name)) return n.material;
+    std::string known;
+    for (const Named& n : table) known += (known.empty() ? "" : ", ") + std::string(n.name);
+    throw error("unknown material '" + std::string(name) + "' (known: " + known + ")");
 }
 }  // namespace materials
 
