@@ -3,19 +3,28 @@ include("${PROJECT_SOURCE_DIR}/cmake/scanrastOpenImageIO.cmake")
 scanrast_find_openimageio()
 
 # ---------------------------------------------------------------------------
-# Unit tests: every tests/*_test.cpp is one doctest executable of that name.
+# Unit tests: every tests/*_test.cpp is one doctest executable of that name,
+# every tests/fast/*_test.cpp (the tests of include/scanrast/fast/) one named
+# fast_NAME. Shared helpers are in tests/support/ ("support/NAME.hpp").
 # ---------------------------------------------------------------------------
 add_library(scanrast_doctest_main STATIC doctest_main.cpp)
 target_link_libraries(scanrast_doctest_main PUBLIC doctest::doctest)
 target_compile_features(scanrast_doctest_main PUBLIC cxx_std_20)
 
 file(GLOB SCANRAST_TEST_SOURCES CONFIGURE_DEPENDS
-  "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
+  "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/fast/*_test.cpp")
 list(SORT SCANRAST_TEST_SOURCES)
 
 foreach(source IN LISTS SCANRAST_TEST_SOURCES)
   get_filename_component(name "${source}" NAME_WLE)
+  get_filename_component(directory "${source}" DIRECTORY)
+  if(NOT directory STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+    get_filename_component(prefix "${directory}" NAME)
+    set(name "${prefix}_${name}")
+  endif()
   add_executable(${name} "${source}")
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE
     scanrast::scanrast
     scanrast_warnings
