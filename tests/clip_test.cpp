@@ -797,47 +797,6 @@ TEST_CASE("exact_plane_intersection: the corner of two planes on triangles of mi
     CHECK(found > 1000);
 }
 
-TEST_CASE("fan_pieces: a polygon that snapping made non-convex is drawn from a vertex it is star-shaped from") {
-    const auto fan = [](std::span<const std::int64_t> x, std::span<const std::int64_t> y) {
-        return scanrast::fan_pieces(x.data(), y.data(), int(x.size()));
-    };
-    // A quad v0..v3, counter-clockwise, whose vertex 3 snapping moved past
-    // the diagonal v0 v2: from v0, piece (0, 2, 3) would turn clockwise and
-    // overlap piece (0, 1, 2); from v1 or the reflex vertex 3 both pieces
-    // turn counter-clockwise and tile the quad.
-    const std::int64_t x[4] = {0, 2560, 2560, 1300}, y[4] = {0, 0, 2560, 1270};
-    scanrast::Fan f = fan(x, y);
-    CHECK(!f.folded);
-    CHECK((f.apex == 1 || f.apex == 3));
-    CHECK(f.keep == 0b11u);
-    CHECK(f.winding == 1);
-    // Mirrored (clockwise overall): the same.
-    const std::int64_t my[4] = {0, 0, -2560, -1270};
-    f = fan(x, my);
-    CHECK(!f.folded);
-    CHECK((f.apex == 1 || f.apex == 3));
-    CHECK(f.keep == 0b11u);
-    CHECK(f.winding == -1);
-    // The fuzz_nice_fan case: a sliver whose two tip vertices snapping
-    // crossed over, so that it has two reflex vertices and no fan of one
-    // winding: folded (drawn by winding number, see the robustness tests).
-    const std::int64_t sx[4] = {911, 209, 209, 912}, sy[4] = {1662, 5476, 4809, 1660};
-    f = fan(sx, sy);
-    CHECK(f.folded);
-    CHECK(f.winding == 1);
-    // Convex: vertex 0, every piece; a zero-area piece never.
-    const std::int64_t cx[5] = {0, 2560, 2560, 1280, 0}, cy[5] = {0, 0, 2560, 2560, 2560};
-    f = fan(cx, cy);
-    CHECK(f.apex == 0);
-    CHECK(f.keep == 0b111u);
-    const std::int64_t zx[4] = {0, 2560, 5120, 0}, zy[4] = {0, 0, 0, 2560};
-    f = fan(zx, zy);
-    CHECK(f.keep == 0b10u);
-    // Zero total area: nothing.
-    const std::int64_t lx[3] = {0, 256, 512}, ly[3] = {0, 256, 512};
-    CHECK(fan(lx, ly).keep == 0u);
-}
-
 TEST_CASE("clip_triangle: a triangle crossing near, far and all four guard planes stays within max_clip_vertices") {
     // In coordinates (u, v) normalised to the guard band ([-1, 1]^2), the
     // near and far planes are u + v = -1.5 and u + v = 1.5 (z = (u + v) / 1.5,

@@ -12,6 +12,9 @@
 
 #include <doctest/doctest.h>
 
+#include "support/oracles.hpp"
+#include "support/random.hpp"
+
 #include <scanrast/clip.hpp>
 #include <scanrast/framebuffer.hpp>
 #include <scanrast/pipeline.hpp>
@@ -45,8 +48,18 @@ struct StringMaker<scanrast::Rgba8> {
 
 namespace {
 
-using i64 = std::int64_t;
-__extension__ typedef __int128 i128;
+using test_support::centre;
+using test_support::coin;
+using test_support::cross;
+using test_support::Fix;
+using test_support::i64;
+using test_support::ndc_of;
+using test_support::one;
+using test_support::oracle_covers;
+using test_support::oracle_polygon_covers;
+using test_support::rand_int;
+using test_support::rand_real;
+using test_support::snap_oracle;
 
 using scanrast::ClipVertex;
 using scanrast::CullMode;
@@ -59,81 +72,7 @@ using scanrast::Stats;
 using scanrast::TriangleSetup;
 using scanrast::Viewport;
 
-constexpr i64 one = 256;  // one pixel in 16.8 fixed point
-
-// ---------------------------------------------------------------------------
-// The oracle
-// ---------------------------------------------------------------------------
-
-// A point in 16.8 fixed point relative to pixel centres: window coordinate
-// x = fx / 256 + 0.5, so the centre of pixel (px, py) is (256 px, 256 py).
-struct Fix {
-    i64 x = 0, y = 0;
-    friend bool operator==(const Fix&, const Fix&) = default;
-};
-
-Fix centre(i64 px, i64 py) { return {px * one, py * one}; }
-
-// Twice the signed area of (o, a, b); > 0 when counter-clockwise (y up).
-i64 cross(Fix o, Fix a, Fix b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
-
-// Is p admitted by the directed edge a -> b whose interior is on its left?
-bool edge_admits(Fix a, Fix b, Fix p) {
-    const i64 e = cross(a, b, p);
-    if (e != 0) return e > 0;
-    // p is on the edge's line. The left normal (-dy, dx) points into the
-    // interior: a left edge has it towards +x, a bottom edge (horizontal)
-    // towards +y.
-    const i64 dx = b.x - a.x, dy = b.y - a.y;
-    const bool left_edge = -dy > 0;
-    const bool bottom_edge = dy == 0 && dx > 0;
-    return left_edge || bottom_edge;
-}
-
-// Does the triangle cover pixel (px, py)? Either winding; zero area covers nothing.
-bool oracle_covers(Fix a, Fix b, Fix c, i64 px, i64 py) {
-    const i64 area = cross(a, b, c);
-    if (area == 0) return false;
-    if (area < 0) std::swap(b, c);
-    const Fix p = centre(px, py);
-    return edge_admits(a, b, p) && edge_admits(b, c, p) && edge_admits(c, a, p);
-}
-
-// Does the convex polygon (counter-clockwise) cover pixel (px, py)?
-bool oracle_polygon_covers(const std::vector<Fix>& ccw, i64 px, i64 py) {
-    const Fix p = centre(px, py);
-    for (std::size_t i = 0; i < ccw.size(); ++i)
-        if (!edge_admits(ccw[i], ccw[(i + 1) % ccw.size()], p)) return false;
-    return true;
-}
-
-// Exactly round_half_even((x_window - 0.5) 256) for x_window = (ndc + 1) size / 2 + origin,
-// from the binary expansion of the float, in 128-bit integers.
-i64 snap_oracle(float ndc, int origin, int size) {
-    int e = 0;
-    const float m = std::frexp(ndc, &e);
-    const i64 mant = i64(std::ldexp(m, 24));  // ndc = mant 2^(e - 24), exactly
-    e -= 24;
-    const i64 scale = 128 * i64(size);
-    const i64 offset = 128 * i64(size) + 256 * i64(origin) - 128;  // even
-    const i128 num = i128(mant) * scale;                           // times 2^e
-    if (e >= 0) return i64((num << e) + offset);
-    const int k = -e;
-    // |num 2^-k| < 2^45 2^-90 < 1/2 and the offset is even: the result is the offset.
-    if (k > 90) return offset;
-    const i128 total = num + (i128(offset) << k);
-    const i128 q = total >> k;  // floor
-    const i128 r = total - (q << k);
-    const i128 half = i128(1) << (k - 1);
-    if (r > half || (r == half && (q & 1) != 0)) return i64(q + 1);
-    return i64(q);
-}
-
-// NDC of a fixed-point window coordinate (an exact float when size is a power of two).
-float ndc_of(i64 f, int origin, int size) {
-    const double window = double(f) / 256.0 + 0.5;
-    return float(2.0 * (window - double(origin)) / double(size) - 1.0);
-}
+// The oracle (coverage, snapping) is in support/oracles.hpp.
 
 // A vertex: its NDC position as given to the pipeline and its snapped position.
 struct Vtx {
@@ -222,12 +161,6 @@ std::vector<ClipVertex> triangle_list(const std::vector<Vtx>& v) {
     for (const Vtx& p : v) out.push_back(clip_vertex(p.ndc));
     return out;
 }
-
-i64 rand_int(std::mt19937& rng, i64 lo, i64 hi) { return std::uniform_int_distribution<i64>(lo, hi)(rng); }
-double rand_real(std::mt19937& rng, double lo, double hi) {
-    return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
-bool coin(std::mt19937& rng) { return rand_int(rng, 0, 1) == 1; }
 
 // Where random vertices lie.
 enum class Lattice { pixel_centres, half_pixels, subpixels };
@@ -457,62 +390,9 @@ const char* name(DepthFunc f) {
 }  // namespace
 
 // ===========================================================================
-// The test helpers themselves, and the snap to 16.8 fixed point
+// The viewport and window transform (the snap to 16.8 fixed point itself is
+// tested in setup_test.cpp)
 // ===========================================================================
-
-TEST_CASE("snap to 16.8 fixed point: round half to even of (x_window - 0.5) 256") {
-    // Window x = ndc + 1 for a viewport 2 pixels wide: ndc = x - 1 is exact.
-    const auto snap2 = [](double window_x) { return scanrast::snap_to_fixed(float(window_x - 1.0), 0, 2); };
-    CHECK(snap2(0.5) == 0);
-    CHECK(snap2(0.5 + 1.0 / 512.0) == 0);   // 0.5 -> 0
-    CHECK(snap2(0.5 + 3.0 / 512.0) == 2);   // 1.5 -> 2
-    CHECK(snap2(0.5 + 5.0 / 512.0) == 2);   // 2.5 -> 2
-    CHECK(snap2(0.5 - 1.0 / 512.0) == 0);   // -0.5 -> 0
-    CHECK(snap2(0.5 - 3.0 / 512.0) == -2);  // -1.5 -> -2
-    CHECK(snap2(0.5 + 1.0 / 1024.0) == 0);
-    CHECK(snap2(0.5 + 3.0 / 1024.0) == 1);  // 0.75 -> 1
-    CHECK(snap2(1.5) == 256);               // pixel 1's centre
-    // The viewport origin moves the result by whole pixels.
-    CHECK(scanrast::snap_to_fixed(0.25f, 7, 2) == scanrast::snap_to_fixed(0.25f, 0, 2) + 7 * 256);
-
-    SUBCASE("random floats agree with the exact oracle") {
-        const std::uint32_t seed = 11;
-        std::mt19937 rng(seed);
-        const int sizes[] = {1, 2, 13, 17, 64, 1000, 16384};
-        int bad = 0;
-        std::string first;
-        for (int k = 0; k < 200000; ++k) {
-            const int size = sizes[k % 7];
-            const int origin = int(rand_int(rng, -100, 100));
-            // Every magnitude from tiny to beyond the guard band, and ties.
-            const double mantissa = rand_real(rng, -1.0, 1.0);
-            float ndc = float(mantissa * std::pow(2.0, double(rand_int(rng, -40, 3))));
-            if (k % 5 == 0) ndc = ndc_of(rand_int(rng, -600000, 600000) * 2 + 1, origin, size * 2);
-            const i64 got = scanrast::snap_to_fixed(ndc, origin, size), want = snap_oracle(ndc, origin, size);
-            if (got != want && bad++ == 0)
-                first = "ndc " + std::to_string(ndc) + " size " + std::to_string(size) + ": " + std::to_string(got) +
-                        " != " + std::to_string(want);
-        }
-        INFO("seed ", seed, ": ", first);
-        CHECK(bad == 0);
-    }
-    SUBCASE("fixed-point points on the 1/256 grid survive ndc_of (the helper used below)") {
-        const std::uint32_t seed = 12;
-        std::mt19937 rng(seed);
-        const int sizes[] = {1, 3, 7, 13, 17, 20, 33, 64, 96};
-        int bad = 0;
-        for (int k = 0; k < 100000; ++k) {
-            const int size = sizes[k % 9];
-            const int origin = int(rand_int(rng, -5, 30));
-            // Window coordinates within +-4 viewports of the viewport.
-            const i64 f = rand_int(rng, (origin - 4 * size) * one, (origin + 5 * size) * one);
-            if (snap_oracle(ndc_of(f, origin, size), origin, size) != f) ++bad;
-            if (scanrast::snap_to_fixed(ndc_of(f, origin, size), origin, size) != f) ++bad;
-        }
-        INFO("seed ", seed);
-        CHECK(bad == 0);
-    }
-}
 
 TEST_CASE("NDC y up is window y up; window y = 0 is the last memory row") {
     const int W = 8, H = 8;

@@ -1,7 +1,9 @@
 #pragma once
-// What several tests share.
+// Random numbers for the tests: a generator that gives the same cases with
+// every compiler, and draws from std::mt19937 for the tests seeded that way.
 
 #include <cstdint>
+#include <random>
 
 #include <glm/glm.hpp>
 
@@ -33,5 +35,14 @@ public:
 private:
     std::uint64_t state_;
 };
+
+// An integer in [lo, hi] and a real in [lo, hi) from std::mt19937.
+inline std::int64_t rand_int(std::mt19937& rng, std::int64_t lo, std::int64_t hi) {
+    return std::uniform_int_distribution<std::int64_t>(lo, hi)(rng);
+}
+inline double rand_real(std::mt19937& rng, double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+inline bool coin(std::mt19937& rng) { return rand_int(rng, 0, 1) == 1; }
 
 }  // namespace test_support

@@ -1,0 +1,4 @@
+#pragma once
+// Everything in tests/support/ at once.
+
+#include "support/random.hpp"
