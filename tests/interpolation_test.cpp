@@ -1,7 +1,8 @@
 // Attribute interpolation across triangles and the conversion of colours to
 // 8 bits: constant colours stay exact, colours are perspective-correct (or
 // screen-linear on request), window depth is linear in screen space, flat
-// shading takes the last vertex's colour, and to_unorm8 rounds half to even.
+// shading takes the last vertex's colour, and an 8-bit buffer stores the
+// 8-bit conversion (to_unorm8 itself is tested in framebuffer_test.cpp).
 //
 // Expected values come from the definitions, evaluated in double precision
 // from the window positions of the vertices, never from the code under test.
@@ -9,6 +10,10 @@
 // a failure reports the seed, which reproduces that case on its own.
 
 #include <doctest/doctest.h>
+
+#include "support/images.hpp"
+#include "support/oracles.hpp"
+#include "support/random.hpp"
 
 #include <scanrast/framebuffer.hpp>
 #include <scanrast/pipeline.hpp>
@@ -18,10 +23,8 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <random>
 #include <span>
 #include <string>
@@ -31,40 +34,20 @@
 
 namespace {
 
-using i64 = std::int64_t;
+using test_support::cross;
+using test_support::Fix;
+using test_support::i64;
+using test_support::ndc_of;
+using test_support::one;
+using test_support::oracle_covers;
+using test_support::rand_int;
+using test_support::rand_real;
+using test_support::rgba8_oracle;
+
 using scanrast::ClipVertex;
 using scanrast::CullMode;
 using scanrast::Options;
 using scanrast::Stats;
-
-constexpr i64 one = 256;  // one pixel in 16.8 fixed point
-
-// A point in 16.8 fixed point relative to pixel centres: window coordinate
-// x = fx / 256 + 0.5, so the centre of pixel (px, py) is (256 px, 256 py).
-struct Fix {
-    i64 x = 0, y = 0;
-};
-
-i64 cross(Fix o, Fix a, Fix b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
-
-// The fill rule by its definition: a centre on an edge belongs to the
-// triangle when the edge is a left edge (interior towards +x) or a bottom
-// edge (horizontal, interior towards +y).
-bool edge_admits(Fix a, Fix b, Fix p) {
-    const i64 e = cross(a, b, p);
-    if (e != 0) return e > 0;
-    const i64 dx = b.x - a.x, dy = b.y - a.y;
-    return dy < 0 || (dy == 0 && dx > 0);
-}
-
-bool oracle_covers(const std::array<Fix, 3>& t, int px, int py) {
-    Fix a = t[0], b = t[1], c = t[2];
-    const i64 area = cross(a, b, c);
-    if (area == 0) return false;
-    if (area < 0) std::swap(b, c);
-    const Fix p{px * one, py * one};
-    return edge_admits(a, b, p) && edge_admits(b, c, p) && edge_admits(c, a, p);
-}
 
 double window_coordinate(i64 f) { return double(f) / 256.0 + 0.5; }
 
@@ -85,20 +68,13 @@ std::array<glm::dvec2, 3> window_positions(const std::array<Fix, 3>& t) {
     return w;
 }
 
-float ndc_of(i64 f, int size) { return float(2.0 * window_coordinate(f) / double(size) - 1.0); }
-
 // A clip-space vertex whose window position is the fixed-point point f, at z_ndc and clip w.
 ClipVertex vertex_at(Fix f, int width, int height, float z_ndc, float w, glm::vec4 colour) {
     ClipVertex v;
-    v.position = glm::vec4(float(double(ndc_of(f.x, width)) * w), float(double(ndc_of(f.y, height)) * w),
+    v.position = glm::vec4(float(double(ndc_of(f.x, 0, width)) * w), float(double(ndc_of(f.y, 0, height)) * w),
                            float(double(z_ndc) * w), w);
     v.colour = colour;
     return v;
-}
-
-i64 rand_int(std::mt19937& rng, i64 lo, i64 hi) { return std::uniform_int_distribution<i64>(lo, hi)(rng); }
-double rand_real(std::mt19937& rng, double lo, double hi) {
-    return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
 
 glm::vec4 random_colour(std::mt19937& rng) {
@@ -116,23 +92,6 @@ std::array<Fix, 3> random_triangle(std::mt19937& rng, double lo, double hi) {
                  rand_int(rng, i64((lo - 0.5) * 256.0), i64((hi - 0.5) * 256.0))};
         if (std::abs(cross(t[0], t[1], t[2])) > 40 * one * one) return t;
     }
-}
-
-// 8-bit unorm by the definition: clamp to [0, 1] (NaN to 0), the product
-// c 255 in float, rounded half to even.
-std::uint8_t unorm8_oracle(float c) {
-    if (!(c > 0.0f)) return 0;
-    if (c >= 1.0f) return 255;
-    const float p = c * 255.0f;
-    const double fl = std::floor(double(p));
-    const double frac = double(p) - fl;
-    int k = int(fl);
-    if (frac > 0.5 || (frac == 0.5 && k % 2 == 1)) ++k;
-    return std::uint8_t(k);
-}
-
-scanrast::Rgba8 rgba8_oracle(glm::vec4 c) {
-    return {unorm8_oracle(c.r), unorm8_oracle(c.g), unorm8_oracle(c.b), unorm8_oracle(c.a)};
 }
 
 std::string describe(glm::vec4 v) {
@@ -154,17 +113,6 @@ Options plain() {
 }
 
 }  // namespace
-
-namespace doctest {
-template <>
-struct StringMaker<scanrast::Rgba8> {
-    static String convert(const scanrast::Rgba8& c) {
-        return ("Rgba8{" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) + ", " +
-                std::to_string(c.a) + "}")
-            .c_str();
-    }
-};
-}  // namespace doctest
 
 // ===========================================================================
 // 1. Constant colour
@@ -580,76 +528,6 @@ TEST_CASE("flat shading gives every pixel the last vertex's colour") {
 // ===========================================================================
 // 6. 8-bit conversion
 // ===========================================================================
-
-TEST_CASE("to_unorm8 rounds half to even of c 255 in float, after clamping") {
-    using scanrast::to_unorm8;
-    CHECK(to_unorm8(0.0f) == 0);
-    CHECK(to_unorm8(-0.0f) == 0);
-    CHECK(to_unorm8(1.0f) == 255);
-    CHECK(to_unorm8(-0.5f) == 0);
-    CHECK(to_unorm8(-1e30f) == 0);
-    CHECK(to_unorm8(-std::numeric_limits<float>::infinity()) == 0);
-    CHECK(to_unorm8(1.0000001f) == 255);
-    CHECK(to_unorm8(2.0f) == 255);
-    CHECK(to_unorm8(1e30f) == 255);
-    CHECK(to_unorm8(std::numeric_limits<float>::infinity()) == 255);
-    CHECK(to_unorm8(std::numeric_limits<float>::quiet_NaN()) == 0);
-    CHECK(to_unorm8(-std::numeric_limits<float>::quiet_NaN()) == 0);
-    CHECK(to_unorm8(std::bit_cast<float>(0x7fa00001u)) == 0);  // a signalling NaN's bit pattern
-    CHECK(to_unorm8(std::numeric_limits<float>::denorm_min()) == 0);
-    CHECK(to_unorm8(1.0f / 255.0f) == 1);
-    CHECK(to_unorm8(254.0f / 255.0f) == 254);
-    CHECK(to_unorm8(0.5f) == 128);  // 127.5: to even
-    CHECK(to_unorm8(0.3f) == 76);   // 76.5 in float: to even
-    CHECK(to_unorm8(0.7f) == 178);  // 178.5 in float: to even
-    CHECK(scanrast::to_rgba8(glm::vec4(0.0f, 0.5f, 1.0f, -1.0f)) == scanrast::Rgba8{0, 128, 255, 0});
-
-    SUBCASE("near ties: floats c whose product c 255 in float is exactly k + 1/2") {
-        int ties = 0;
-        for (int k = 0; k < 255; ++k) {
-            INFO("k ", k);
-            const float target = float(k) + 0.5f;
-            // Search the floats within 8 ulps of (k + 1/2) / 255.
-            float c = float((k + 0.5) / 255.0);
-            for (int i = 0; i < 8; ++i) c = std::nextafter(c, 0.0f);
-            int steps = 0;
-            while (c * 255.0f != target && steps++ < 16) c = std::nextafter(c, 1.0f);
-            REQUIRE(c * 255.0f == target);
-            ++ties;
-            CHECK(int(to_unorm8(c)) == (k % 2 == 0 ? k : k + 1));
-            // Every float whose product rounds to the tie goes to even; the neighbours either side
-            // go down and up (their products, in float, below and above the tie).
-            float lo = c, hi = c;
-            while (std::nextafter(lo, 0.0f) * 255.0f == target) lo = std::nextafter(lo, 0.0f);
-            while (std::nextafter(hi, 1.0f) * 255.0f == target) hi = std::nextafter(hi, 1.0f);
-            for (float x = lo; x <= hi; x = std::nextafter(x, 1.0f))
-                CHECK(int(to_unorm8(x)) == (k % 2 == 0 ? k : k + 1));
-            CHECK(int(to_unorm8(std::nextafter(lo, 0.0f))) == k);
-            CHECK(int(to_unorm8(std::nextafter(hi, 1.0f))) == k + 1);
-        }
-        CHECK(ties == 255);
-    }
-    SUBCASE("a sweep over the floats in [0, 1] and beyond") {
-        int bad = 0;
-        std::uint32_t first = 0;
-        const std::uint32_t end = std::bit_cast<std::uint32_t>(1.0f) + 4096u;
-        for (std::uint32_t bits = 0; bits <= end; bits += 251u) {
-            const float c = std::bit_cast<float>(bits);
-            if (to_unorm8(c) != unorm8_oracle(c) && bad++ == 0) first = bits;
-            if (to_unorm8(-c) != 0 && bad++ == 0) first = bits | 0x80000000u;
-        }
-        // Every float within 64 ulps of each k / 255 and (k + 1/2) / 255.
-        for (int k = 0; k <= 255; ++k)
-            for (const double q : {k / 255.0, (k + 0.5) / 255.0}) {
-                float c = float(q);
-                for (int i = 0; i < 64; ++i) c = std::nextafter(c, -1.0f);
-                for (int i = 0; i < 129; ++i, c = std::nextafter(c, 2.0f))
-                    if (to_unorm8(c) != unorm8_oracle(c) && bad++ == 0) first = std::bit_cast<std::uint32_t>(c);
-            }
-        INFO("first difference at bit pattern ", first);
-        CHECK(bad == 0);
-    }
-}
 
 TEST_CASE("an 8-bit buffer stores the 8-bit conversion of the interpolated colour") {
     const int W = 48, H = 48;

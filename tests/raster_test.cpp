@@ -12,6 +12,7 @@
 
 #include <doctest/doctest.h>
 
+#include "support/images.hpp"
 #include "support/oracles.hpp"
 #include "support/random.hpp"
 
@@ -34,17 +35,6 @@
 #include <vector>
 
 #include <glm/glm.hpp>
-
-namespace doctest {
-template <>
-struct StringMaker<scanrast::Rgba8> {
-    static String convert(const scanrast::Rgba8& c) {
-        return ("Rgba8{" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) + ", " +
-                std::to_string(c.a) + "}")
-            .c_str();
-    }
-};
-}  // namespace doctest
 
 namespace {
 

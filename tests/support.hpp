@@ -1,4 +1,6 @@
 #pragma once
 // Everything in tests/support/ at once.
 
+#include "support/images.hpp"
+#include "support/oracles.hpp"
 #include "support/random.hpp"
