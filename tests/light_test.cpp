@@ -14,6 +14,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/check.hpp"
+
 #include <scanrast/error.hpp>
 #include <scanrast/light.hpp>
 #include <scanrast/lighting.hpp>
@@ -44,16 +46,7 @@ constexpr float qnan = std::numeric_limits<float>::quiet_NaN();
 constexpr float infinity = std::numeric_limits<float>::infinity();
 constexpr Attenuation inverse_square{0.0f, 0.0f, 1.0f};
 
-// The message of the scanrast::error that `fn` throws ("" if none).
-template <class Fn>
-std::string error_message(Fn&& fn) {
-    try {
-        fn();
-    } catch (const scanrast::error& e) {
-        return e.what();
-    }
-    return {};
-}
+using test_support::error_message;
 
 bool contains(const std::string& s, std::string_view part) { return s.find(part) != std::string::npos; }
 

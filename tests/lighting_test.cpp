@@ -9,6 +9,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/check.hpp"
+
 #include <scanrast/error.hpp>
 #include <scanrast/light.hpp>
 #include <scanrast/lighting.hpp>
@@ -31,27 +33,6 @@
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
-
-// |got - want| <= tolerance, for one number.
-#define CHECK_NEAR(got, want, tolerance)                                        \
-    do {                                                                        \
-        const double got_ = double(got);                                        \
-        const double want_ = double(want);                                      \
-        INFO("got ", got_, ", expected ", want_, " within ", (tolerance));     \
-        CHECK(std::abs(got_ - want_) <= (tolerance));                           \
-    } while (false)
-
-// |got - want| <= tolerance, component by component, for three numbers.
-#define CHECK_NEAR3(got, want, tolerance)                                                 \
-    do {                                                                                  \
-        const glm::dvec3 got3_ = glm::dvec3(got);                                         \
-        const glm::dvec3 want3_ = glm::dvec3(want);                                       \
-        for (int i_ = 0; i_ < 3; ++i_) {                                                  \
-            INFO("component ", i_, ": got ", got3_[i_], ", expected ", want3_[i_],       \
-                 " within ", (tolerance));                                                \
-            CHECK(std::abs(got3_[i_] - want3_[i_]) <= (tolerance));                       \
-        }                                                                                 \
-    } while (false)
 
 namespace {
 
@@ -134,16 +115,7 @@ glm::dvec3 expected_colour(const LightingEnvironment& env, const Material& m, gl
     return c;
 }
 
-// The message of the scanrast::error that `fn` throws ("" if none).
-template <class Fn>
-std::string error_message(Fn&& fn) {
-    try {
-        fn();
-    } catch (const scanrast::error& e) {
-        return e.what();
-    }
-    return {};
-}
+using test_support::error_message;
 
 bool contains(const std::string& s, std::string_view part) { return s.find(part) != std::string::npos; }
 

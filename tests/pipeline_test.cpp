@@ -5,7 +5,9 @@
 
 #include <doctest/doctest.h>
 
-#include "support.hpp"
+#include "support/check.hpp"
+#include "support/images.hpp"
+#include "support/random.hpp"
 
 #include <scanrast/scanrast.hpp>
 
@@ -40,7 +42,10 @@ using scanrast::Viewport;
 constexpr float nan_f = std::numeric_limits<float>::quiet_NaN();
 constexpr float inf_f = std::numeric_limits<float>::infinity();
 
+using test_support::contains;
+using test_support::error_message;
 using test_support::Rng;
+using test_support::same_pixels;
 
 ClipVertex cv(float x, float y, float z, float w, glm::vec4 colour = glm::vec4(1.0f)) {
     ClipVertex v;
@@ -52,14 +57,6 @@ ClipVertex cv(float x, float y, float z, float w, glm::vec4 colour = glm::vec4(1
 // draw() runs on the reference or the fast path; both must behave alike.
 constexpr Path paths[] = {Path::reference, Path::fast};
 std::string path_name(Path p) { return p == Path::reference ? "reference path" : "fast path"; }
-
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-
-bool same_pixels(const Framebuffer& a, const Framebuffer& b) {
-    return a.width() == b.width() && a.height() == b.height() &&
-           std::equal(a.colour_pixels().begin(), a.colour_pixels().end(), b.colour_pixels().begin()) &&
-           std::equal(a.depth_values().begin(), a.depth_values().end(), b.depth_values().begin());
-}
 
 bool partition_holds(const Stats& s) {
     return s.triangles_in == s.dropped_non_finite + s.outside + s.culled + s.degenerate + s.rasterized;
@@ -100,16 +97,6 @@ void expect_error(Framebuffer& fb, const std::function<void()>& f, std::initiali
         CHECK(contains(what, p));
     }
     CHECK(same_pixels(fb, before));
-}
-
-// The message of the scanrast::error f throws ("" if none).
-std::string error_message(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const scanrast::error& e) {
-        return e.what();
-    }
-    return "";
 }
 
 // A lit quad at eye z = -2 covering the whole view of `projection_for`.

@@ -19,7 +19,7 @@
 
 #include <doctest/doctest.h>
 
-#include "support.hpp"
+#include "support/random.hpp"
 
 #include <scanrast/scanrast.hpp>
 

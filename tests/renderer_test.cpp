@@ -4,6 +4,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/images.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -18,6 +20,7 @@
 namespace {
 
 using scanrast::Framebuffer;
+using test_support::same_pixels;
 
 struct Comparison {
     int coverage_mismatches = 0, colour_mismatches = 0, depth_mismatches = 0, covered = 0;
@@ -75,11 +78,6 @@ scanrast::Stats check_fast_matches_reference(const scanrast::Mesh& m, const scan
     CHECK(colour_mismatches == 0);
     if (fast_image) *fast_image = fast;
     return rs;
-}
-
-bool same_pixels(const Framebuffer& a, const Framebuffer& b) {
-    return std::equal(a.colour_pixels().begin(), a.colour_pixels().end(), b.colour_pixels().begin()) &&
-           std::equal(a.depth_values().begin(), a.depth_values().end(), b.depth_values().begin());
 }
 
 }  // namespace

@@ -17,7 +17,8 @@
 
 #include <doctest/doctest.h>
 
-#include "support.hpp"
+#include "support/images.hpp"
+#include "support/random.hpp"
 
 #include <scanrast/io/raw.hpp>
 #include <scanrast/scanrast.hpp>
@@ -55,6 +56,7 @@ constexpr float max_f = std::numeric_limits<float>::max();
 constexpr float denorm_f = std::numeric_limits<float>::denorm_min();
 
 using test_support::Rng;
+using test_support::same_pixels;
 
 ClipVertex cv(float x, float y, float z, float w, glm::vec4 colour = glm::vec4(1.0f)) {
     ClipVertex v;
@@ -223,12 +225,6 @@ Stats draw_overflowing(Framebuffer& fb, const std::array<glm::dvec4, 3>& v, Path
     p.projection = glm::mat4(glm::vec4(v[0] / two_100), glm::vec4(v[1] / two_100), glm::vec4(v[2] / two_100),
                              glm::vec4(0.0f));
     return scanrast::draw(fb, m, p);
-}
-
-bool same_pixels(const Framebuffer& a, const Framebuffer& b) {
-    return a.width() == b.width() && a.height() == b.height() &&
-           std::equal(a.colour_pixels().begin(), a.colour_pixels().end(), b.colour_pixels().begin()) &&
-           std::equal(a.depth_values().begin(), a.depth_values().end(), b.depth_values().begin());
 }
 
 bool all_depths_in_range(const Framebuffer& fb) {

@@ -8,6 +8,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/check.hpp"
+
 #include <scanrast/light.hpp>
 #include <scanrast/lighting.hpp>
 #include <scanrast/material.hpp>
@@ -24,20 +26,6 @@
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
-
-// |got - want| <= tolerance, component by component, for N numbers.
-#define CHECK_NEAR_N(N, got, want, tolerance)                                             \
-    do {                                                                                  \
-        const glm::vec<N, double> gotn_ = glm::vec<N, double>(got);                       \
-        const glm::vec<N, double> wantn_ = glm::vec<N, double>(want);                     \
-        for (int i_ = 0; i_ < (N); ++i_) {                                                \
-            INFO("component ", i_, ": got ", gotn_[i_], ", expected ", wantn_[i_],       \
-                 " within ", (tolerance));                                                \
-            CHECK(std::abs(gotn_[i_] - wantn_[i_]) <= (tolerance));                       \
-        }                                                                                 \
-    } while (false)
-#define CHECK_NEAR3(got, want, tolerance) CHECK_NEAR_N(3, got, want, tolerance)
-#define CHECK_NEAR4(got, want, tolerance) CHECK_NEAR_N(4, got, want, tolerance)
 
 namespace {
 
