@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
             draw_indexed(fig.framebuffer(), std::span<const ClipVertex>(vertices),
                          std::span<const std::uint32_t>(quad_mesh.indices), o);
             o.viewport = fig.viewport(2 + m);
+            o.path = Path::reference;  // a custom shader
             draw_indexed(fig.framebuffer(), std::span<const ClipVertex>(vertices),
                          std::span<const std::uint32_t>(quad_mesh.indices), o, [&](const Fragment& f) {
                              return checker_white(f.colour.r, f.colour.g) ? light : dark;

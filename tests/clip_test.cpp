@@ -259,6 +259,7 @@ Coverage draw_coverage(const Frame& fr, std::vector<ClipVertex> tris, Via via = 
         o.cull = scanrast::CullMode::none;
         o.depth_test = false;
         o.viewport = fr.viewport;
+        o.path = scanrast::Path::reference;  // a custom shader
         cov.stats = scanrast::draw_triangles(fb, std::span<const ClipVertex>(tris), o, CountingShader{&cov, &fr});
         return cov;
     }

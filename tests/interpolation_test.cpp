@@ -150,6 +150,7 @@ Options plain() {
     Options o;
     o.cull = CullMode::none;
     o.depth_test = false;
+    o.path = scanrast::Path::reference;  // the reference's exact values (clip_input_test holds the fast path to it)
     return o;
 }
 

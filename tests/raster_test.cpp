@@ -184,6 +184,7 @@ Drawn draw_coverage(int fb_width, int fb_height, const std::vector<ClipVertex>& 
     fb.clear(glm::vec4(0.0f));
     Drawn d{Mask(fb_width, fb_height), {}, 0};
     options.depth_test = false;
+    options.path = scanrast::Path::reference;  // a custom shader
     d.stats =
         scanrast::draw_triangles(fb, std::span<const ClipVertex>(vertices), options, [&d](const scanrast::Fragment& f) {
             if (d.mask.contains(f.x, f.y))
@@ -974,6 +975,7 @@ TEST_CASE("redrawing the same triangles with depth func equal passes every fragm
             scanrast::Framebuffer fb(W, H);
             fb.clear(glm::vec4(0.0f), 1.0f);
             Options first = no_cull();
+            first.path = scanrast::Path::reference;  // as the redraw below: depth equal needs the same path's bits
             const Stats s1 = scanrast::draw_triangles(fb, std::span<const ClipVertex>(mesh), first);
             CHECK(s1.fragments_shaded == std::uint64_t(W) * std::uint64_t(H));
             for (const bool write : {false, true}) {
@@ -981,6 +983,7 @@ TEST_CASE("redrawing the same triangles with depth func equal passes every fragm
                 Options again = no_cull();
                 again.depth_func = DepthFunc::equal;
                 again.depth_write = write;
+                again.path = scanrast::Path::reference;  // a custom shader
                 const Stats s2 = scanrast::draw_triangles(
                     fb, std::span<const ClipVertex>(mesh), again,
                     [](const scanrast::Fragment&) { return glm::vec4(0.0f, 1.0f, 0.0f, 1.0f); });

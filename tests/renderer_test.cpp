@@ -196,10 +196,12 @@ TEST_CASE("the image is bit-identical for 1, 2, 3 and 8 threads") {
             Framebuffer many(s.width, s.height);
             scanrast::Renderer r(threads);
             CHECK(r.threads() == threads);
-            scanrast::render(s, many, r);
+            scanrast::Options o;
+            o.threads = threads;
+            scanrast::render(s, many, r, scanrast::LightingModel::opengl, o);
             CHECK(same_pixels(one, many));
             // A renderer reused for a second frame gives the same frame again.
-            scanrast::render(s, many, r);
+            scanrast::render(s, many, r, scanrast::LightingModel::opengl, o);
             CHECK(same_pixels(one, many));
         }
     }
@@ -389,6 +391,7 @@ TEST_CASE("Renderer: bad input is refused before anything is drawn") {
     m.indices.push_back(0);
     m.indices.push_back(1);
     scanrast::Pipeline p;
+    p.options.threads = 2;
     Framebuffer fb(8, 8);
     fb.clear({0.25f, 0.5f, 0.75f, 1.0f});
     const Framebuffer before = fb;
@@ -420,7 +423,9 @@ TEST_CASE("Renderer: bad input is refused before anything is drawn") {
     big.indices[to + 1] = 4000000000u;
     for (const int threads : {1, 2}) {
         scanrast::Renderer rt(threads);
-        rt.draw(big, scanrast::Pipeline{});
+        scanrast::Pipeline pt;
+        pt.options.threads = threads;
+        rt.draw(big, pt);
         const std::string first = "mesh index " + std::to_string(big.positions.size() + from) + " at position " +
                                   std::to_string(from);
         CHECK_THROWS_WITH_AS(rt.flush(fb), doctest::Contains(first.c_str()), scanrast::error);

@@ -25,32 +25,57 @@
 
 namespace scanrast {
 
+namespace detail {
+// Clip-space input on the path the options pick: the fast path takes the
+// default shader only (its fragment stage is built in); the reference any.
+template <class Colour, class Shader>
+bool clip_input_on_fast_path(const Options& o) {
+    if (o.path != Path::fast) return false;
+    if constexpr (!std::is_same_v<Shader, InterpolatedColour>)
+        throw error("a custom shader runs on Path::reference only (set Options::path)");
+    return std::is_same_v<Colour, Rgba8>;
+}
+}  // namespace detail
+
 // Draws indexed triangles whose vertices are already in clip space (the
 // vertex stage's output, or any other). Throws scanrast::error for a bad
-// index list or viewport, before any pixel changes.
+// index list or viewport, before any pixel changes. Path::fast (the
+// default) draws RGBA8 framebuffers with Options::threads threads; it takes
+// vertex colours in [0, 1] with alpha 1 and the default shader only, and
+// throws scanrast::error for others (Path::reference takes any). Float
+// framebuffers are drawn by the reference whatever Options::path asks.
 template <class Colour, class Shader = InterpolatedColour>
 Stats draw_indexed(BasicFramebuffer<Colour>& fb, std::span<const ClipVertex> vertices,
                    std::span<const std::uint32_t> indices, const Options& options = {}, Shader shade = {}) {
     detail::validate_indices(indices, vertices.size());
+    if (detail::clip_input_on_fast_path<Colour, Shader>(options))
+        if constexpr (std::is_same_v<Colour, Rgba8>) return fast::draw_clip(fb, vertices, indices, false, options);
     const detail::TriangleContext ctx = detail::triangle_context(options, fb.width(), fb.height());
     return detail::draw_assembled(fb, ctx, vertices, indices, shade);
 }
 
-// Draws a triangle list of clip-space vertices (every three one triangle).
+// Draws a triangle list of clip-space vertices (every three one triangle),
+// on the path Options::path picks, as draw_indexed does.
 template <class Colour, class Shader = InterpolatedColour>
 Stats draw_triangles(BasicFramebuffer<Colour>& fb, std::span<const ClipVertex> vertices, const Options& options = {},
                      Shader shade = {}) {
     if (vertices.size() % 3 != 0)
         throw error("vertex count " + std::to_string(vertices.size()) + " is not a multiple of 3");
+    if (detail::clip_input_on_fast_path<Colour, Shader>(options))
+        if constexpr (std::is_same_v<Colour, Rgba8>) return fast::draw_clip(fb, vertices, {}, true, options);
     const detail::TriangleContext ctx = detail::triangle_context(options, fb.width(), fb.height());
     Stats stats;
     for (std::size_t i = 0; i < vertices.size(); i += 3)
         detail::draw_triangle(fb, ctx, vertices[i], vertices[i + 1], vertices[i + 2], shade, stats);
     return stats;
 }
-// Draws a lit mesh: the whole pipeline. Returns what happened to the triangles.
-// The fast path draws into RGBA8 framebuffers; float ones are drawn by the
-// reference whatever Options::path asks.
+
+// Draws a lit mesh: the whole pipeline. Returns what happened to the
+// triangles. Path::fast (the default) runs with Options::threads threads on
+// workers kept from call to call (fast::thread_renderer: one Renderer per
+// calling thread, its workers live until that thread exits). It draws into
+// RGBA8 framebuffers; float ones are drawn by the reference whatever
+// Options::path asks.
 template <class Colour>
 Stats draw(BasicFramebuffer<Colour>& fb, const Mesh& mesh, const Pipeline& p) {
     if constexpr (std::is_same_v<Colour, Rgba8>)

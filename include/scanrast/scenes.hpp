@@ -130,7 +130,8 @@ inline Pipeline scene_pipeline(const Scene& s, int width, int height, LightingMo
 }  // namespace detail
 
 // One frame of a scene on the fast path, with a renderer kept across
-// frames (its threads and memory are reused).
+// frames (its threads and memory are reused). options.threads must be
+// renderer.threads() and options.path Path::fast, or Renderer::draw throws.
 inline Stats render(const Scene& s, Framebuffer& fb, Renderer& renderer, LightingModel model = LightingModel::opengl,
                     const Options& options = {}) {
     Pipeline p = detail::scene_pipeline(s, fb.width(), fb.height(), model, options);

@@ -243,6 +243,7 @@ inline scanrast::Stats draw_fast(scanrast::Framebuffer& fb, std::span<const scan
         p.lighting = false;
         p.options = o;
         p.options.path = scanrast::Path::fast;
+        p.options.threads = threads;
         p.projection = m.projection;
         r.draw(m.mesh, p);
     }

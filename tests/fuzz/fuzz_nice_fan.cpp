@@ -26,6 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     o.cull = scanrast::CullMode::none;  // a fan of one winding; culling is not what is tested here
     o.depth_test = false;
     o.shading = scanrast::Shading::gouraud;
+    o.path = scanrast::Path::reference;  // the reference's custom shader below; draw_fast picks the fast path itself
     const bool inside = !in.flag();  // every vertex inside the near and far planes, w > 0
 
     // The square: half size R, 1.0001 .. 1e5, log-uniform.

@@ -20,6 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const bool ownership = (mode & 1u) != 0;  // flat, no depth test: the last triangle over a pixel shows
     o.depth_test = !ownership && (mode & 2u) != 0;
     o.shading = ownership || (mode & 4u) ? scanrast::Shading::flat : scanrast::Shading::gouraud;
+    o.path = scanrast::Path::reference;  // the reference's custom shader below; draw_fast picks the fast path itself
 
     std::vector<scanrast::ClipVertex> tris;
     while (in.left() >= 48 && tris.size() < 3 * 8) {

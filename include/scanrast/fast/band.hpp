@@ -55,7 +55,7 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
     const std::uint32_t* bin = ch.bins[band].data();
     const std::size_t bin_size = ch.bins[band].size();
     const PackedVertex* mesh_vertices = draw.vertices.v.data();
-    const std::uint32_t* indices = draw.mesh->indices.data();
+    const std::uint32_t* indices = draw.indices;
     for (std::size_t i = 0; i < bin_size; ++i) {
         // The vertices of a triangle a few ahead are fetched while this one is drawn:
         // the band reads them in an order the hardware cannot guess.

@@ -48,14 +48,28 @@ struct LitChunks {
     }
 };
 
+// One queued draw: a lit mesh, or clip-space vertices (draw_indexed and
+// draw_triangles) that skip the transform and lighting. Either way the
+// triangles are `indices` into `vertex_count` vertices.
 struct FastDraw {
-    const Mesh* mesh = nullptr;
+    const Mesh* mesh = nullptr;        // lit mesh input, or null
+    const ClipVertex* clip = nullptr;  // clip-space input, or null
+    const std::uint32_t* indices = nullptr;
+    std::size_t index_count = 0, vertex_count = 0;
+    std::vector<std::uint32_t> own_indices;  // draw_triangles' 0, 1, ..., n - 1
     VertexUniforms uniforms;
     RasterState raster;
     CullMode cull = CullMode::back;
     FrontFace front_face = FrontFace::ccw;
     VertexArrays vertices;
     LitChunks lit;  // a large draw's vertex chunks
+
+    std::size_t triangle_count() const noexcept { return index_count / 3; }
+    // The vertex stage for vertices [begin, end) into `vertices`.
+    std::uint32_t vertex_stage(std::size_t begin, std::size_t end) {
+        return clip ? fast_clip_vertex_stage(clip, uniforms, begin, end, vertices)
+                    : fast_vertex_stage(*mesh, uniforms, begin, end, vertices);
+    }
 };
 
 // One binned triangle: its vertices, counter-clockwise, in the draw's
@@ -108,7 +122,7 @@ private:
 
 struct TriChunk {
     const FastDraw* draw = nullptr;
-    std::size_t begin = 0, end = 0;  // triangles of draw->mesh
+    std::size_t begin = 0, end = 0;  // triangles of draw
     std::vector<TriRecord> records;                // clipped and folded triangles
     std::vector<EntryList> bins;                   // per band
     VertexArrays pool;                             // vertices made by clipping
@@ -196,7 +210,8 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
     ClipVertex v[3];
     for (int k = 0; k < 3; ++k) {
         const std::uint32_t j = i[k];
-        v[k].position = transform_point(d.uniforms.mvp, d.mesh->positions[j]);  // the vertex stage's bits
+        // The position the vertex stage snapped, bit for bit.
+        v[k].position = d.clip ? d.clip[j].position : transform_point(d.uniforms.mvp, d.mesh->positions[j]);
         float rgb[3];
         colour_of(va.v[j], rgb);
         v[k].colour = {rgb[0], rgb[1], rgb[2], 1.0f};
@@ -309,12 +324,12 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
     const FastDraw& d = *c.draw;
     const VertexArrays& va = d.vertices;
     const PackedVertex* vp = va.v.data();
-    const std::uint32_t* idx = d.mesh->indices.data();
+    const std::uint32_t* idx = d.indices;
     // The sign of the window-space area that culling removes (0: none):
     // counter-clockwise (> 0) is the back when clockwise is the front.
     const bool ccw_front = d.front_face == FrontFace::ccw;
     const int cull_area_sign = d.cull == CullMode::none ? 0 : (d.cull == CullMode::back) == ccw_front ? -1 : 1;
-    const std::size_t vertex_count = d.mesh->positions.size();
+    const std::size_t vertex_count = d.vertex_count;
     // Counted in locals: the records and bins written below could alias c.stats.
     std::uint64_t non_finite = 0, outside = 0, degenerate = 0, culled = 0, rasterized = 0;
     // One triangle; false at an index out of range (binning stops there).
@@ -455,8 +470,8 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
 // lighting; returns the or of their outcodes. Two tasks over the same
 // chunks share them out, whatever order the indices come in.
 inline std::uint32_t light_indexed(FastDraw& d, std::size_t begin, std::size_t end) {
-    const std::uint32_t* idx = d.mesh->indices.data();
-    const std::size_t n = d.mesh->positions.size();
+    const std::uint32_t* idx = d.indices;
+    const std::size_t n = d.vertex_count;
     std::uint32_t lo = UINT32_MAX, hi = 0;
     for (std::size_t k = 3 * begin; k < 3 * end; ++k) {
         lo = std::min(lo, idx[k]);
@@ -468,8 +483,7 @@ inline std::uint32_t light_indexed(FastDraw& d, std::size_t begin, std::size_t e
         std::uint32_t unlit = 0;
         if (d.lit.state[c].load(std::memory_order_relaxed) == 0 &&
             d.lit.state[c].compare_exchange_strong(unlit, 1, std::memory_order_acquire)) {
-            d.lit.code[c] = fast_vertex_stage(*d.mesh, d.uniforms, c * vertex_chunk, std::min(n, (c + 1) * vertex_chunk),
-                                              d.vertices);
+            d.lit.code[c] = d.vertex_stage(c * vertex_chunk, std::min(n, (c + 1) * vertex_chunk));
             d.lit.state[c].store(2, std::memory_order_release);
         }
     }

@@ -4,14 +4,15 @@
 //
 //   draw(mesh, pipeline)  queues a draw (checked at once, as draw() checks)
 //   clear(colour, depth)  queues a clear
-//   flush(framebuffer)    runs them all:
+//   flush(framebuffer)    runs them all, in the order they were queued:
 //     1. geometry, one task per small draw or per chunk of triangles of a
 //        large one: the vertex stage in batches of simd::width vertices for
 //        the vertices the task's triangles index (each vertex chunk lit once,
 //        by the first task to reach it), then, while those are in cache,
 //        assembly, cull & clip, the facing test and binning into bands of rows
-//     2. per band (one thread each, any order): the clear, then every
-//        triangle of every chunk in submission order
+//     2. per band (one thread each, any order): the queue in order, each
+//        clear of the band's rows and every triangle of every chunk of
+//        each draw, in submission order
 //
 // Each pixel is written by one band, in submission order, from values that
 // do not depend on the thread that computed them: the image is the same bit
@@ -19,13 +20,13 @@
 // pixel; colour agrees within 1/255 and depth within 1e-6.
 
 #include <algorithm>
-
-#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <memory>
 #include <optional>
+#include <span>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -42,6 +43,19 @@
 
 namespace scanrast {
 
+class Renderer;
+namespace fast {
+// A thread count as Options::threads and Renderer take it: 0 is one per
+// hardware thread; a negative count is an error.
+inline int thread_count(int threads) {
+    if (threads < 0)
+        throw error("thread count " + std::to_string(threads) + " is negative (0 means one per hardware thread)");
+    return threads > 0 ? threads : std::max(1, int(std::thread::hardware_concurrency()));
+}
+Stats draw_clip(Framebuffer& fb, std::span<const ClipVertex> vertices, std::span<const std::uint32_t> indices,
+                bool triangle_list, const Options& o);
+}  // namespace fast
+
 // Where the last flush() spent its time (wall clock, milliseconds): the
 // vertex stage and binning (one stage, see above), and the bands.
 struct FlushTimings {
@@ -49,27 +63,30 @@ struct FlushTimings {
 };
 
 // Reusable state of the fast path: worker threads and scratch memory, kept
-// from frame to frame.
+// from frame to frame. The thread count is fixed at construction, and every
+// draw must agree with it: draw() throws scanrast::error for a Pipeline
+// whose options.threads is not threads() (0 meaning one per hardware
+// thread) or whose options.path is Path::reference, rather than draw in a
+// way the options did not ask for.
 class Renderer {
 public:
-    // `threads` in all (the caller's included); 0 means one per hardware thread.
-    explicit Renderer(int threads = 1)
-        : pool_(threads > 0 ? threads : std::max(1, int(std::thread::hardware_concurrency()))) {}
+    // `threads` in all (the caller's included); 0 means one per hardware
+    // thread. Throws scanrast::error for a negative count.
+    explicit Renderer(int threads = 1) : pool_(fast::thread_count(threads)) {}
 
     int threads() const noexcept { return pool_.size(); }
     const FlushTimings& last_timings() const noexcept { return timings_; }
 
-    // Queues a clear of the whole framebuffer (done band by band in flush).
+    // Queues a clear of the whole framebuffer. Clears and draws run in the
+    // order they were queued (each band runs the queue in order).
     void clear(glm::vec4 colour, float depth = 1.0f) {
-        if (!draws_used_) {
-            clear_colour_ = colour;
-            clear_depth_ = depth;
-        } else {
-            pending_clear_after_draws_ = true;  // a clear after draws: flush order matters
-            clear_colour_ = colour;
-            clear_depth_ = depth;
-        }
-        has_clear_ = true;
+        Rgba8 px = to_rgba8(colour);
+        Op op{true, 0, 0, depth};
+        std::memcpy(&op.colour, &px, 4);
+        if (!ops_.empty() && ops_.back().clear)
+            ops_.back() = op;  // it overwrites every pixel the one before wrote
+        else
+            ops_.push_back(op);
     }
 
     // Queues a draw; checks it as draw() does (throws scanrast::error before
@@ -77,10 +94,13 @@ public:
     void draw(const Mesh& mesh, const Pipeline& p) {
         validate_structure(mesh, p.lighting);  // the index values are checked by flush()
         validate(p);
-        if (pending_clear_after_draws_) throw error("Renderer: clear() after draw() needs a flush() in between");
-        if (draws_used_ == draws_.size()) draws_.push_back(std::make_unique<fast::FastDraw>());
-        fast::FastDraw& d = *draws_[draws_used_++];
+        check_options(p.options);
+        fast::FastDraw& d = next_draw();
         d.mesh = &mesh;
+        d.clip = nullptr;
+        d.indices = mesh.indices.data();
+        d.index_count = mesh.indices.size();
+        d.vertex_count = mesh.positions.size();
         const VertexTransform t({p.model, p.view, p.projection});
         d.uniforms.mvp = t.model_view_projection;
         d.uniforms.model_view = t.model_view;
@@ -92,44 +112,42 @@ public:
         d.uniforms.global_ambient = p.global_ambient;
         d.uniforms.lights = eye_space_lights(p);
         d.uniforms.lights_prepared = fast::prepare_lights(d.uniforms.material, d.uniforms.lights);
-        d.raster = p.options.raster_state();
-        if (d.raster.shading == Shading::phong) d.raster.shading = Shading::gouraud;  // unlit: as draw() does
-        d.cull = p.options.cull;
-        d.front_face = p.options.front_face;
-        viewports_.resize(draws_used_);
-        viewports_[draws_used_ - 1] = p.options.viewport;
+        queue_draw(d, p.options);
     }
+    // A temporary mesh would be gone before flush() reads it.
+    void draw(Mesh&&, const Pipeline&) = delete;
 
-    // Runs the queued clear and draws into fb and empties the queue.
+    // Runs the queued clears and draws into fb, in queue order, and empties the queue.
     Stats flush(Framebuffer& fb) {
+        struct Drop {  // the queue is emptied however flush() ends, an error included
+            Renderer& r;
+            ~Drop() {
+                r.draws_used_ = 0;
+                r.ops_.clear();
+            }
+        } drop{*this};
         const int width = fb.width(), height = fb.height();
         const int bands = (height + fast::band_rows - 1) / fast::band_rows;
         // Viewports depend on the framebuffer: check them all before any work.
         for (std::size_t i = 0; i < draws_used_; ++i) {
             fast::FastDraw& d = *draws_[i];
             const Viewport v = viewports_[i].value_or(Viewport{0, 0, width, height});
-            try {
-                validate(v);
-            } catch (...) {
-                draws_used_ = 0;  // the queue is dropped with the error, as after any failed flush
-                has_clear_ = pending_clear_after_draws_ = false;
-                throw;
-            }
+            validate(v);
             d.uniforms.viewport = v;
             d.uniforms.volume = clip_volume(v.x, v.y, v.width, v.height);
-            d.vertices.resize(fast::padded(d.mesh->positions.size()), d.uniforms.per_pixel);
+            d.vertices.resize(fast::padded(d.vertex_count), d.uniforms.per_pixel);
         }
         // The triangle chunks (binning tasks) of every draw.
         std::size_t nchunks = 0;
         for (std::size_t i = 0; i < draws_used_; ++i)
-            nchunks += (draws_[i]->mesh->triangle_count() + fast::triangle_chunk - 1) / fast::triangle_chunk;
+            nchunks += (draws_[i]->triangle_count() + fast::triangle_chunk - 1) / fast::triangle_chunk;
         if (chunks_.size() < nchunks) chunks_.resize(nchunks);
         chunk_scissor_.resize(nchunks);
         std::vector<std::size_t> first_chunk(draws_used_ + 1, 0);
         for (std::size_t i = 0, c = 0; i < draws_used_; ++i) {
             first_chunk[i] = c;
             const PixelRect scissor = detail::scissor_of(draws_[i]->uniforms.viewport, width, height);
-            const std::size_t n = draws_[i]->mesh->triangle_count();
+            const std::size_t n = draws_[i]->triangle_count();
             for (std::size_t b = 0; b < n; b += fast::triangle_chunk, ++c) {
                 fast::TriChunk& ch = chunks_[c];
                 ch.draw = draws_[i].get();
@@ -160,7 +178,7 @@ public:
         std::vector<GeometryTask> tasks;
         for (std::size_t i = 0; i < draws_used_; ++i) {
             fast::FastDraw& d = *draws_[i];
-            const std::size_t n = d.mesh->positions.size();
+            const std::size_t n = d.vertex_count;
             if (n <= fast::small_draw_vertices) {
                 tasks.push_back({i, SIZE_MAX});
                 continue;
@@ -172,7 +190,7 @@ public:
             const GeometryTask& task = tasks[k];
             fast::FastDraw& d = *draws_[task.draw];
             if (task.chunk == SIZE_MAX) {
-                const std::uint32_t code = fast::fast_vertex_stage(*d.mesh, d.uniforms, 0, d.mesh->positions.size(), d.vertices);
+                const std::uint32_t code = d.vertex_stage(0, d.vertex_count);
                 for (std::size_t c = first_chunk[task.draw]; c < first_chunk[task.draw + 1]; ++c)
                     fast::bin_chunk(chunks_[c], chunk_scissor_[c], bands, code);
                 return;
@@ -183,36 +201,34 @@ public:
         });
         for (std::size_t c = 0; c < nchunks; ++c)
             if (chunks_[c].bad_index != SIZE_MAX) {
-                const Mesh& m = *chunks_[c].draw->mesh;
-                draws_used_ = 0;
-                has_clear_ = pending_clear_after_draws_ = false;
-                throw index_error(m.indices[chunks_[c].bad_index], chunks_[c].bad_index, m.positions.size());
+                const fast::FastDraw& d = *chunks_[c].draw;
+                throw index_error(d.indices[chunks_[c].bad_index], chunks_[c].bad_index, d.vertex_count);
             }
         const auto t1 = std::chrono::steady_clock::now();
-        // 2. Bands.
+        // 2. Bands: each runs the queue in order, clears and its bins of each draw's chunks.
         std::vector<fast::ShadeCounts> band_counts(static_cast<std::size_t>(bands));
         std::uint32_t* colour = reinterpret_cast<std::uint32_t*>(fb.colour_pixels().data());
         float* depth = fb.depth_values().data();
-        Rgba8 clear_px = to_rgba8(clear_colour_);
-        std::uint32_t clear_value;
-        std::memcpy(&clear_value, &clear_px, 4);
         pool_.parallel_for(std::size_t(bands), [&](std::size_t b) {
             // Counted here and stored once: neighbouring bands' counts share a
             // cache line, and threads updating them per triangle would fight over it.
             fast::ShadeCounts counts;
             const int y0 = int(b) * fast::band_rows, y1 = std::min(height, y0 + fast::band_rows);
-            if (has_clear_) {
-                // Window rows [y0, y1) are memory rows [H - y1, H - y0).
-                const std::size_t from = std::size_t(height - y1) * std::size_t(width);
-                const std::size_t to = std::size_t(height - y0) * std::size_t(width);
-                std::uint32_t depth_bits;
-                std::memcpy(&depth_bits, &clear_depth_, 4);
-                detail::fill_words(colour + from, clear_value, to - from);
-                detail::fill_words(depth + from, depth_bits, to - from);
-            }
-            for (std::size_t c = 0; c < nchunks; ++c) {
-                const PixelRect clip = intersect(chunk_scissor_[c], {0, y0, width, y1});
-                fast::draw_band(chunks_[c], b, {colour, depth, width, height, clip}, counts);
+            for (const Op& op : ops_) {
+                if (op.clear) {
+                    // Window rows [y0, y1) are memory rows [H - y1, H - y0).
+                    const std::size_t from = std::size_t(height - y1) * std::size_t(width);
+                    const std::size_t to = std::size_t(height - y0) * std::size_t(width);
+                    std::uint32_t depth_bits;
+                    std::memcpy(&depth_bits, &op.depth, 4);
+                    detail::fill_words(colour + from, op.colour, to - from);
+                    detail::fill_words(depth + from, depth_bits, to - from);
+                    continue;
+                }
+                for (std::size_t c = first_chunk[op.draw]; c < first_chunk[op.draw + 1]; ++c) {
+                    const PixelRect clip = intersect(chunk_scissor_[c], {0, y0, width, y1});
+                    fast::draw_band(chunks_[c], b, {colour, depth, width, height, clip}, counts);
+                }
             }
             band_counts[b] = counts;
         });
@@ -225,29 +241,118 @@ public:
             total.fragments_shaded += n.fragments;
             total.fragments_passed += n.passed;
         }
-        draws_used_ = 0;
-        has_clear_ = pending_clear_after_draws_ = false;
         return total;
     }
 
 private:
+    friend Stats fast::draw_clip(Framebuffer&, std::span<const ClipVertex>, std::span<const std::uint32_t>, bool,
+                                 const Options&);
+
+    // A queued clear (colour as its RGBA8 word) or draw (its index in draws_).
+    struct Op {
+        bool clear;
+        std::size_t draw;
+        std::uint32_t colour;
+        float depth;
+    };
+
+    void check_options(const Options& o) const {
+        if (o.path == Path::reference)
+            throw error("Renderer draws on Path::fast only, but Options::path is Path::reference "
+                        "(draw it with scanrast::draw)");
+        if (o.threads < 0 || fast::thread_count(o.threads) != threads())
+            throw error("Options::threads is " + std::to_string(o.threads) + " but this Renderer has " +
+                        std::to_string(threads()) +
+                        " threads (fixed when it was made; 0 means one per hardware thread)");
+    }
+    // The slot of the next draw; it is queued (draws_used_ counts it) by queue_draw only.
+    fast::FastDraw& next_draw() {
+        if (draws_used_ == draws_.size()) draws_.push_back(std::make_unique<fast::FastDraw>());
+        return *draws_[draws_used_];
+    }
+    void queue_draw(fast::FastDraw& d, const Options& o) {
+        d.raster = o.raster_state();
+        if (d.raster.shading == Shading::phong && !d.uniforms.per_pixel)
+            d.raster.shading = Shading::gouraud;  // unlit or clip-space input: as draw() does
+        d.cull = o.cull;
+        d.front_face = o.front_face;
+        viewports_.resize(draws_used_ + 1);
+        viewports_[draws_used_] = o.viewport;
+        ops_.push_back({false, draws_used_, 0, 0.0f});
+        ++draws_used_;
+    }
+    // Clip-space input (draw_indexed, draw_triangles): the default shader,
+    // RGBA8. A triangle list has the indices 0, 1, ..., n - 1.
+    void draw_clip(std::span<const ClipVertex> vertices, std::span<const std::uint32_t> indices, bool triangle_list,
+                   const Options& o) {
+        check_options(o);
+        fast::FastDraw& d = next_draw();
+        d.mesh = nullptr;
+        d.clip = vertices.data();
+        d.vertex_count = vertices.size();
+        if (triangle_list) {
+            d.own_indices.resize(vertices.size());
+            for (std::size_t i = 0; i < vertices.size(); ++i) d.own_indices[i] = std::uint32_t(i);
+            indices = d.own_indices;
+        }
+        d.indices = indices.data();
+        d.index_count = indices.size();
+        d.uniforms.lighting = false;
+        d.uniforms.per_pixel = false;
+        d.uniforms.lights.clear();
+        d.uniforms.lights_prepared.clear();
+        queue_draw(d, o);
+    }
+
     fast::ThreadPool pool_;
     std::vector<std::unique_ptr<fast::FastDraw>> draws_;
     std::vector<std::optional<Viewport>> viewports_;
     std::size_t draws_used_ = 0;
+    std::vector<Op> ops_;
     std::vector<fast::TriChunk> chunks_;
     std::vector<PixelRect> chunk_scissor_;
-    bool has_clear_ = false, pending_clear_after_draws_ = false;
-    glm::vec4 clear_colour_{0.0f, 0.0f, 0.0f, 1.0f};
-    float clear_depth_ = 1.0f;
     FlushTimings timings_;
 };
 
 namespace fast {
+// The Renderer that draw() and draw_clip() use on the calling thread: one
+// per thread (never shared, so no locking and no order between threads),
+// made again when a draw asks for another thread count. Its workers sleep
+// between draws and, with its scratch memory (as much as the largest draw
+// needed), live until the calling thread exits.
+inline Renderer& thread_renderer(int threads) {
+    thread_local std::unique_ptr<Renderer> cached;
+    const int n = thread_count(threads);
+    if (!cached || cached->threads() != n) {
+        cached.reset();  // its workers end before the new ones start
+        cached = std::make_unique<Renderer>(n);
+    }
+    return *cached;
+}
+
 // One draw on the fast path, as draw() runs it.
 inline Stats draw(Framebuffer& fb, const Mesh& mesh, const Pipeline& p) {
-    Renderer r(p.options.threads);
+    Renderer& r = thread_renderer(p.options.threads);
     r.draw(mesh, p);
+    return r.flush(fb);
+}
+
+// Clip-space vertices on the fast path, as draw_indexed() and
+// draw_triangles() (triangle_list: every three vertices one triangle) run
+// them; the caller has checked the indices (or the vertex count). Colours must be in
+// [0, 1] with alpha 1: the fast path stores vertex colours clamped, where
+// the reference interpolates them as given.
+inline Stats draw_clip(Framebuffer& fb, std::span<const ClipVertex> vertices, std::span<const std::uint32_t> indices,
+                       bool triangle_list, const Options& o) {
+    for (const ClipVertex& v : vertices)
+        if (!(v.colour.r >= 0.0f && v.colour.r <= 1.0f && v.colour.g >= 0.0f && v.colour.g <= 1.0f &&
+              v.colour.b >= 0.0f && v.colour.b <= 1.0f && v.colour.a == 1.0f))
+            throw error("Path::fast takes vertex colours in [0, 1] with alpha 1; set Options::path to "
+                        "Path::reference for others");
+    if (vertices.size() > UINT32_MAX)
+        throw error("vertex count " + std::to_string(vertices.size()) + " is over 2^32 - 1");
+    Renderer& r = thread_renderer(o.threads);
+    r.draw_clip(vertices, indices, triangle_list, o);
     return r.flush(fb);
 }
 }  // namespace fast

@@ -273,11 +273,15 @@ inline std::uint64_t spread_bits(std::uint32_t bits) noexcept {
     return x;
 }
 
-// Vertices [begin, end) of `mesh` (end - begin <= simd::width... any count)
-// into `out` at the same indices. `out` is sized padded(vertex count).
-// Returns the or of their outcodes: 0 when every vertex is inside every plane.
-inline std::uint32_t fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u, std::size_t begin, std::size_t end,
-                                       VertexArrays& out) {
+// Vertices [begin, end) (any count) into `out` at the same indices: of
+// `*mesh`, transformed and lit, or (clip_input) of `clip`, whose positions
+// are already in clip space and whose colours are used as they are (u.lighting
+// off). Either way the clip position goes through the same divide, snapping
+// and outcodes. `out` is sized padded(vertex count). Returns the or of their
+// outcodes: 0 when every vertex is inside every plane.
+template <bool clip_input>
+inline std::uint32_t vertex_stage_lanes(const Mesh* mesh, const ClipVertex* clip, const VertexUniforms& u,
+                                        std::size_t begin, std::size_t end, VertexArrays& out) {
     using simd::D;
     using simd::F;
     constexpr int N = simd::width, DW = simd::double_width;
@@ -337,40 +341,49 @@ inline std::uint32_t fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u
         float *zs = b.zs, *iws = b.iws, *rs = b.rs, *gs = b.gs, *bs = b.bs;
         std::int32_t *xs = b.xs, *ys = b.ys;
         std::uint32_t* code = b.code;
-        // Structure of arrays from the mesh's arrays of structures; the last
-        // vertex pads a short batch.
-        const auto load = [&](const std::vector<glm::vec3>& a, float* x, float* y, float* z) {
-            if (n == std::size_t(N)) {
-                F vx, vy, vz;
-                simd::load_vec3(&a[base].x, vx, vy, vz);
-                vx.store(x), vy.store(y), vz.store(z);
-                return;
-            }
+        if constexpr (clip_input) {  // the last vertex pads a short batch
             for (std::size_t i = 0; i < std::size_t(N); ++i) {
-                const glm::vec3 p = a[base + std::min(i, n - 1)];
-                x[i] = p.x, y[i] = p.y, z[i] = p.z;
+                const ClipVertex& v = clip[base + std::min(i, n - 1)];
+                cx[i] = v.position.x, cy[i] = v.position.y, cz[i] = v.position.z, cw[i] = v.position.w;
+                ur[i] = v.colour.r, ug[i] = v.colour.g, ub[i] = v.colour.b;
             }
-        };
-        load(mesh.positions, px, py, pz);
-        if (u.lighting) {
-            if (mesh.normals.empty())
-                for (std::size_t i = 0; i < std::size_t(N); ++i) nx[i] = ny[i] = nz[i] = 0.0f;
-            else
-                load(mesh.normals, nx, ny, nz);
         } else {
-            for (std::size_t i = 0; i < std::size_t(N); ++i) {
-                const glm::vec3 c = mesh.colours.empty() ? fallback : mesh.colours[base + std::min(i, n - 1)];
-                ur[i] = c.x, ug[i] = c.y, ub[i] = c.z;
+            // Structure of arrays from the mesh's arrays of structures; the last
+            // vertex pads a short batch.
+            const auto load = [&](const std::vector<glm::vec3>& a, float* x, float* y, float* z) {
+                if (n == std::size_t(N)) {
+                    F vx, vy, vz;
+                    simd::load_vec3(&a[base].x, vx, vy, vz);
+                    vx.store(x), vy.store(y), vz.store(z);
+                    return;
+                }
+                for (std::size_t i = 0; i < std::size_t(N); ++i) {
+                    const glm::vec3 p = a[base + std::min(i, n - 1)];
+                    x[i] = p.x, y[i] = p.y, z[i] = p.z;
+                }
+            };
+            load(mesh->positions, px, py, pz);
+            if (u.lighting) {
+                if (mesh->normals.empty())
+                    for (std::size_t i = 0; i < std::size_t(N); ++i) nx[i] = ny[i] = nz[i] = 0.0f;
+                else
+                    load(mesh->normals, nx, ny, nz);
+            } else {
+                for (std::size_t i = 0; i < std::size_t(N); ++i) {
+                    const glm::vec3 c = mesh->colours.empty() ? fallback : mesh->colours[base + std::min(i, n - 1)];
+                    ur[i] = c.x, ug[i] = c.y, ub[i] = c.z;
+                }
             }
-        }
-        // The clip position, exactly as transform_point: exact products in double.
-        for (int h = 0; h < N; h += DW) {
-            const D x = D::load_float(px + h), y = D::load_float(py + h), z = D::load_float(pz + h);
-            float* dst[4] = {cx, cy, cz, cw};
-            for (int r = 0; r < 4; ++r) {
-                const glm::mat4& m = u.mvp;
-                const D v = ((D::set1(m[0][r]) * x + D::set1(m[1][r]) * y) + D::set1(m[2][r]) * z) + D::set1(m[3][r]);
-                v.store_float(dst[r] + h);
+            // The clip position, exactly as transform_point: exact products in double.
+            for (int h = 0; h < N; h += DW) {
+                const D x = D::load_float(px + h), y = D::load_float(py + h), z = D::load_float(pz + h);
+                float* dst[4] = {cx, cy, cz, cw};
+                for (int r = 0; r < 4; ++r) {
+                    const glm::mat4& m = u.mvp;
+                    const D v =
+                        ((D::set1(m[0][r]) * x + D::set1(m[1][r]) * y) + D::set1(m[2][r]) * z) + D::set1(m[3][r]);
+                    v.store_float(dst[r] + h);
+                }
             }
         }
         const F w = F::load(cw), inv_w = F::set1(1.0f) / w;
@@ -410,7 +423,7 @@ inline std::uint32_t fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u
                     code[i] = outcode_non_finite | 0x7ffu;
         codes_seen = codes_seen | simd::I::load(reinterpret_cast<const std::int32_t*>(code));
         // Colour.
-        if (u.lighting) {
+        if (!clip_input && u.lighting) {
             const lanes::V3 p = lanes::transform(u.model_view, {F::load(px), F::load(py), F::load(pz)});
             const lanes::V3 nrm = lanes::unit_or_zero(lanes::transform(u.normal, {F::load(nx), F::load(ny), F::load(nz)}));
             if (u.per_pixel) {
@@ -438,6 +451,18 @@ inline std::uint32_t fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u
     std::uint32_t any = 0;
     for (const std::int32_t c : seen) any |= std::uint32_t(c);
     return any;
+}
+
+// Vertices [begin, end) of `mesh` through the whole stage (see vertex_stage_lanes).
+inline std::uint32_t fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u, std::size_t begin, std::size_t end,
+                                       VertexArrays& out) {
+    return vertex_stage_lanes<false>(&mesh, nullptr, u, begin, end, out);
+}
+
+// Clip-space vertices [begin, end) of `clip`: divide, snapping and outcodes only.
+inline std::uint32_t fast_clip_vertex_stage(const ClipVertex* clip, const VertexUniforms& u, std::size_t begin,
+                                            std::size_t end, VertexArrays& out) {
+    return vertex_stage_lanes<true>(nullptr, clip, u, begin, end, out);
 }
 
 }  // namespace scanrast::fast

@@ -126,6 +126,7 @@ Stats render_raw(const RawTriangles& raw, BasicFramebuffer<Colour>& fb) {
     fb.clear({0.0f, 0.0f, 0.0f, 1.0f}, 1.0f);
     Options o;
     o.cull = CullMode::none;
+    o.path = Path::reference;  // raw colours may be anything (outside [0, 1], NaN), which only the reference takes
     return draw_triangles(fb, std::span<const ClipVertex>(raw.vertices), o);
 }
 
