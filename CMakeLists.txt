@@ -18,12 +18,28 @@ else()
   set(SCANRAST_IS_TOP_LEVEL OFF)
 endif()
 
-option(SCANRAST_BUILD_TESTS    "Build and register the scanrast tests"  ${SCANRAST_IS_TOP_LEVEL})
-option(SCANRAST_BUILD_EXAMPLES "Build the scanrast examples"            ${SCANRAST_IS_TOP_LEVEL})
-option(SCANRAST_BUILD_TOOLS    "Build the scanrast command-line tool"   ${SCANRAST_IS_TOP_LEVEL})
-option(SCANRAST_BUILD_BENCH    "Build the scanrast benchmarks"          ${SCANRAST_IS_TOP_LEVEL})
+# The developer targets are ON, OFF or AUTO. AUTO, the default at top level, builds
+# each when its dependencies are found (and says once which are skipped), so that
+# configuring scanrast just to install it needs only GLM; ON requires them.
+if(SCANRAST_IS_TOP_LEVEL)
+  set(_scanrast_dev_default AUTO)
+else()
+  set(_scanrast_dev_default OFF)
+endif()
+set(_scanrast_doc_TESTS    "Build and register the scanrast tests (needs doctest, OpenImageIO)")
+set(_scanrast_doc_EXAMPLES "Build the scanrast examples (needs OpenImageIO)")
+set(_scanrast_doc_TOOLS    "Build the scanrast command-line tool (needs CLI11, OpenImageIO)")
+set(_scanrast_doc_BENCH    "Build the scanrast benchmarks (needs Google Benchmark)")
+foreach(_part IN ITEMS TESTS EXAMPLES TOOLS BENCH)
+  # A value the parent project set as a normal variable stands, as with option().
+  if(NOT DEFINED SCANRAST_BUILD_${_part})
+    set(SCANRAST_BUILD_${_part} ${_scanrast_dev_default} CACHE STRING "${_scanrast_doc_${_part}}: ON, OFF or AUTO")
+    set_property(CACHE SCANRAST_BUILD_${_part} PROPERTY STRINGS AUTO ON OFF)
+  endif()
+endforeach()
 option(SCANRAST_INSTALL        "Generate the scanrast install rules"    ${SCANRAST_IS_TOP_LEVEL})
 option(SCANRAST_BUILD_FUZZERS  "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+option(SCANRAST_CONSUMER_TESTS "With the tests: also the ones that build other projects using scanrast" ON)
 option(SCANRAST_WERROR         "Treat warnings as errors in scanrast's own targets" OFF)
 # The SIMD width of the fast path follows the target: scanrast's own targets
 # (tests, tools, examples, benchmarks) are built for this machine's
@@ -76,6 +92,64 @@ target_include_directories(scanrast INTERFACE
 target_compile_features(scanrast INTERFACE cxx_std_20)
 target_link_libraries(scanrast INTERFACE glm::glm Threads::Threads)
 
+# scanrast::io, for the headers under include/scanrast/io/: scanrast and
+# OpenImageIO. Only defined when OpenImageIO is found.
+include("${PROJECT_SOURCE_DIR}/cmake/scanrastOpenImageIO.cmake")
+scanrast_find_openimageio()
+if(TARGET scanrast::OpenImageIO)
+  add_library(scanrast_io INTERFACE)
+  add_library(scanrast::io ALIAS scanrast_io)
+  set_target_properties(scanrast_io PROPERTIES EXPORT_NAME io)
+  target_link_libraries(scanrast_io INTERFACE scanrast::scanrast scanrast::OpenImageIO)
+endif()
+
+# ---------------------------------------------------------------------------
+# Which developer targets to build: AUTO becomes ON when the dependencies are
+# found, and an explicit ON with a dependency missing is an error.
+# ---------------------------------------------------------------------------
+set(_scanrast_needs_TESTS doctest OpenImageIO)
+set(_scanrast_needs_EXAMPLES OpenImageIO)
+set(_scanrast_needs_TOOLS CLI11 OpenImageIO)
+set(_scanrast_needs_BENCH benchmark)
+set(_scanrast_skipped)
+foreach(_part IN ITEMS TESTS EXAMPLES TOOLS BENCH)
+  string(TOUPPER "${SCANRAST_BUILD_${_part}}" _value)
+  if(NOT _value STREQUAL "AUTO" AND NOT SCANRAST_BUILD_${_part})
+    continue()
+  endif()
+  set(_missing)
+  foreach(_dep IN LISTS _scanrast_needs_${_part})
+    if(_dep STREQUAL "OpenImageIO")
+      set(_found OFF)
+      if(TARGET scanrast::OpenImageIO)
+        set(_found ON)
+      endif()
+    else()
+      find_package(${_dep} CONFIG QUIET)
+      set(_found ${${_dep}_FOUND})
+    endif()
+    if(NOT _found)
+      list(APPEND _missing ${_dep})
+    endif()
+  endforeach()
+  string(TOLOWER "${_part}" _name)
+  if(NOT _missing)
+    set(SCANRAST_BUILD_${_part} ON)
+  elseif(_value STREQUAL "AUTO")
+    set(SCANRAST_BUILD_${_part} OFF)
+    list(JOIN _missing ", " _missing)
+    list(APPEND _scanrast_skipped "${_name} (no ${_missing})")
+  else()
+    list(JOIN _missing ", " _missing)
+    message(FATAL_ERROR "scanrast: SCANRAST_BUILD_${_part} is ON but not found: ${_missing}. Install it "
+      "(scripts/lib.sh lists Debian's packages) or configure with -DSCANRAST_BUILD_${_part}=OFF (or AUTO).")
+  endif()
+endforeach()
+if(_scanrast_skipped)
+  list(JOIN _scanrast_skipped "; " _scanrast_skipped)
+  message(STATUS "scanrast: not building ${_scanrast_skipped}")
+endif()
+
 # ---------------------------------------------------------------------------
 # Warning flags for scanrast's own executables (never installed or exported).
 # ---------------------------------------------------------------------------
@@ -118,6 +192,16 @@ if(SCANRAST_INSTALL)
     DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
   install(EXPORT scanrastTargets
     NAMESPACE scanrast::
+    DESTINATION "${SCANRAST_CMAKE_INSTALL_DIR}")
+  # scanrast::io in an export set of its own, which scanrastConfig.cmake loads
+  # only when it finds OpenImageIO (with the helper installed next to it).
+  if(TARGET scanrast_io)
+    install(TARGETS scanrast_io EXPORT scanrastIOTargets)
+    install(EXPORT scanrastIOTargets
+      NAMESPACE scanrast::
+      DESTINATION "${SCANRAST_CMAKE_INSTALL_DIR}")
+  endif()
+  install(FILES "${PROJECT_SOURCE_DIR}/cmake/scanrastOpenImageIO.cmake"
     DESTINATION "${SCANRAST_CMAKE_INSTALL_DIR}")
 
   configure_package_config_file(

@@ -11,17 +11,13 @@ if(NOT SCANRAST_EXAMPLE_SOURCES)
   return()
 endif()
 
-include("${PROJECT_SOURCE_DIR}/cmake/scanrastOpenImageIO.cmake")
-scanrast_find_openimageio()
-
 set(_scanrast_numbered_examples)
 foreach(source IN LISTS SCANRAST_EXAMPLE_SOURCES)
   get_filename_component(name "${source}" NAME_WLE)
   add_executable(${name} "${source}")
   target_link_libraries(${name} PRIVATE
-    scanrast::scanrast
-    scanrast_warnings
-    OpenImageIO::OpenImageIO)
+    scanrast::io
+    scanrast_warnings)
   if(NOT name STREQUAL "gallery")
     list(APPEND _scanrast_numbered_examples ${name})
   endif()

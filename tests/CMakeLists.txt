@@ -1,6 +1,4 @@
 find_package(doctest CONFIG REQUIRED)
-include("${PROJECT_SOURCE_DIR}/cmake/scanrastOpenImageIO.cmake")
-scanrast_find_openimageio()
 
 # ---------------------------------------------------------------------------
 # Unit tests: every tests/*_test.cpp is one doctest executable of that name.
@@ -17,11 +15,10 @@ foreach(source IN LISTS SCANRAST_TEST_SOURCES)
   get_filename_component(name "${source}" NAME_WLE)
   add_executable(${name} "${source}")
   target_link_libraries(${name} PRIVATE
-    scanrast::scanrast
+    scanrast::io
     scanrast_warnings
     scanrast_doctest_main
-    doctest::doctest
-    OpenImageIO::OpenImageIO)
+    doctest::doctest)
   target_compile_definitions(${name} PRIVATE
     SCANRAST_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   if(TARGET scanrast_tool)
@@ -79,7 +76,7 @@ if(_core_checks OR _io_checks)
   if(_io_checks)
     add_library(scanrast_header_check_io OBJECT ${_io_checks})
     target_link_libraries(scanrast_header_check_io PRIVATE
-      scanrast::scanrast scanrast_warnings OpenImageIO::OpenImageIO)
+      scanrast::io scanrast_warnings)
     add_dependencies(scanrast_header_check scanrast_header_check_io)
   endif()
   add_test(NAME header_self_contained
@@ -89,9 +86,15 @@ if(_core_checks OR _io_checks)
 endif()
 
 # ---------------------------------------------------------------------------
-# Consumer tests: scanrast used through find_package (after install),
-# add_subdirectory and FetchContent, each built with this build's compiler.
+# Consumer tests (label "consumer"; SCANRAST_CONSUMER_TESTS, scripts/test runs
+# them in one configuration): scanrast used through find_package (after
+# installing this build tree), add_subdirectory and FetchContent, installed
+# with only GLM (minimal), strict warnings with g++ and clang++ (strict_*), and
+# a C++17 compiler (cxx17). See consumer/run.cmake.
 # ---------------------------------------------------------------------------
+if(NOT SCANRAST_CONSUMER_TESTS)
+  return()
+endif()
 get_property(_scanrast_multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
 if(_scanrast_multi_config)
   set(_consumer_build_type $<CONFIG>)
@@ -102,18 +105,52 @@ else()
 endif()
 string(REPLACE ";" "|" _consumer_prefix_path "${CMAKE_PREFIX_PATH}")
 
-foreach(mode IN ITEMS find_package add_subdirectory fetchcontent)
-  add_test(NAME consumer_${mode}
+find_program(SCANRAST_GXX NAMES g++ DOC "g++ for the strict-warnings and C++17 consumer tests")
+find_program(SCANRAST_CLANGXX NAMES clang++ DOC "clang++ for the strict-warnings and C++17 consumer tests")
+set(_consumer_runs find_package add_subdirectory fetchcontent minimal)
+set(_consumer_cxx17)
+foreach(_compiler IN ITEMS GXX CLANGXX)
+  if(SCANRAST_${_compiler})
+    string(TOLOWER "${_compiler}" _name)
+    string(REPLACE "clangxx" "clang" _name "${_name}")
+    string(REPLACE "gxx" "gcc" _name "${_name}")
+    list(APPEND _consumer_runs "strict_${_name}")
+    set(_consumer_cxx_strict_${_name} "${SCANRAST_${_compiler}}")
+    list(APPEND _consumer_cxx17 "${SCANRAST_${_compiler}}")
+  else()
+    message(STATUS "scanrast: no ${_compiler} program, its strict-warnings consumer test is not registered")
+  endif()
+endforeach()
+if(_consumer_cxx17)
+  list(APPEND _consumer_runs cxx17)
+  list(JOIN _consumer_cxx17 "|" _consumer_cxx_cxx17)
+endif()
+
+foreach(run IN LISTS _consumer_runs)
+  string(REGEX REPLACE "_(gcc|clang)$" "" mode "${run}")
+  set(cxx "${CMAKE_CXX_COMPILER}")
+  if(DEFINED _consumer_cxx_${run})
+    set(cxx "${_consumer_cxx_${run}}")
+  endif()
+  set(extra)
+  if(run STREQUAL "find_package" AND SCANRAST_INSTALL)
+    list(APPEND extra "-DINSTALL_FROM=${CMAKE_BINARY_DIR}")
+    if(TARGET scanrast_tool)
+      list(APPEND extra -DEXPECT_TOOL=ON)
+    endif()
+  endif()
+  add_test(NAME consumer_${run}
     COMMAND "${CMAKE_COMMAND}"
       "-DMODE=${mode}"
       "-DSCANRAST_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-      "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer/${mode}"
-      "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+      "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer/${run}"
+      "-DCXX_COMPILER=${cxx}"
       "-DGENERATOR=${CMAKE_GENERATOR}"
       "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}"
       "-DBUILD_TYPE=${_consumer_build_type}"
       "-DPREFIX_PATH=${_consumer_prefix_path}"
       "-DGLM_DIR=${glm_DIR}"
+      ${extra}
       -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake")
-  set_tests_properties(consumer_${mode} PROPERTIES LABELS "consumer")
+  set_tests_properties(consumer_${run} PROPERTIES LABELS "consumer")
 endforeach()

@@ -4,13 +4,13 @@ if(NOT EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/scanrast.cpp")
 endif()
 
 find_package(CLI11 CONFIG REQUIRED)
-include("${PROJECT_SOURCE_DIR}/cmake/scanrastOpenImageIO.cmake")
-scanrast_find_openimageio()
 
 add_executable(scanrast_tool scanrast.cpp)
 set_target_properties(scanrast_tool PROPERTIES OUTPUT_NAME scanrast)
 target_link_libraries(scanrast_tool PRIVATE
-  scanrast::scanrast
+  scanrast::io
   scanrast_warnings
-  CLI11::CLI11
-  OpenImageIO::OpenImageIO)
+  CLI11::CLI11)
+if(SCANRAST_INSTALL)
+  install(TARGETS scanrast_tool RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+endif()

@@ -24,8 +24,4 @@ foreach(target IN ITEMS scanrast_doctest_main scanrast_header_check scanrast_too
   endif()
 endforeach()
 
-# No CMAKE_CXX_STANDARD here on purpose: C++20 must come from scanrast::scanrast.
-add_executable(scanrast_consumer main.cpp)
-target_link_libraries(scanrast_consumer PRIVATE scanrast::scanrast)
-set_target_properties(scanrast_consumer PROPERTIES
-  RUNTIME_OUTPUT_DIRECTORY "$<1:${CMAKE_BINARY_DIR}/bin>")
+include("${CMAKE_CURRENT_SOURCE_DIR}/../common/targets.cmake")

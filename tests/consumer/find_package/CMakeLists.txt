@@ -4,16 +4,16 @@ project(scanrast_consumer_find_package LANGUAGES CXX)
 
 find_package(scanrast 0.1 REQUIRED)
 
-if(NOT TARGET scanrast::scanrast)
-  message(FATAL_ERROR "find_package(scanrast) did not define scanrast::scanrast")
-endif()
 if(TARGET scanrast_warnings OR TARGET scanrast::scanrast_warnings)
   message(FATAL_ERROR "the scanrast package must not export its warning flags")
 endif()
 message(STATUS "found scanrast ${scanrast_VERSION} in ${scanrast_DIR}")
+if(CONSUMER_EXPECT_NO_IO)
+  # Without scanrast::io in the package, asking for the component must fail.
+  find_package(scanrast QUIET COMPONENTS io)
+  if(scanrast_FOUND)
+    message(FATAL_ERROR "find_package(scanrast COMPONENTS io) succeeded without scanrast::io")
+  endif()
+endif()
 
-# No CMAKE_CXX_STANDARD here on purpose: C++20 must come from scanrast::scanrast.
-add_executable(scanrast_consumer main.cpp)
-target_link_libraries(scanrast_consumer PRIVATE scanrast::scanrast)
-set_target_properties(scanrast_consumer PROPERTIES
-  RUNTIME_OUTPUT_DIRECTORY "$<1:${CMAKE_BINARY_DIR}/bin>")
+include("${CMAKE_CURRENT_SOURCE_DIR}/../common/targets.cmake")

@@ -1,0 +1,30 @@
+# The consumer executable, shared by the find_package, add_subdirectory and
+# fetchcontent projects (included after scanrast is made available), one of:
+#   scanrast_consumer_io  common/write_png.cpp, linking scanrast::io: draws a
+#                         sphere, writes a PNG and reads it back (CONSUMER_IO);
+#   scanrast_consumer     main.cpp, linking scanrast::scanrast only.
+# CONSUMER_EXPECT_NO_IO: scanrast::io must not be defined.
+# No CMAKE_CXX_STANDARD here on purpose: C++20 must come from scanrast::scanrast.
+option(CONSUMER_IO "Build the scanrast::io consumer (else the scanrast::scanrast one)" ON)
+option(CONSUMER_EXPECT_NO_IO "scanrast::io must be absent (OpenImageIO hidden)" OFF)
+
+if(NOT TARGET scanrast::scanrast)
+  message(FATAL_ERROR "scanrast::scanrast is not defined")
+endif()
+if(CONSUMER_EXPECT_NO_IO AND TARGET scanrast::io)
+  message(FATAL_ERROR "scanrast::io is defined although OpenImageIO was hidden")
+endif()
+
+if(CONSUMER_IO)
+  if(NOT TARGET scanrast::io)
+    message(FATAL_ERROR "scanrast::io is not defined (is OpenImageIO installed?)")
+  endif()
+  add_executable(scanrast_consumer_io "${CMAKE_CURRENT_LIST_DIR}/write_png.cpp")
+  target_link_libraries(scanrast_consumer_io PRIVATE scanrast::io)
+  set(consumer scanrast_consumer_io)
+else()
+  add_executable(scanrast_consumer main.cpp)
+  target_link_libraries(scanrast_consumer PRIVATE scanrast::scanrast)
+  set(consumer scanrast_consumer)
+endif()
+set_target_properties(${consumer} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "$<1:${CMAKE_BINARY_DIR}/bin>")

@@ -1,0 +1,41 @@
+// A consumer of scanrast::io: draws a sphere, writes it as a PNG and reads
+// it back. Exits 0 when the file holds the framebuffer's pixels.
+#include <cstdio>
+#include <string>
+
+#include <scanrast/io/image.hpp>
+#include <scanrast/scanrast.hpp>
+
+int main(int argc, char** argv) {
+    const std::string path = argc > 1 ? argv[1] : "consumer.png";
+    scanrast::Framebuffer fb(16, 12);
+    fb.clear({0.0f, 0.0f, 0.0f, 1.0f}, 1.0f);
+    scanrast::Pipeline p;
+    p.view = glm::lookAt(glm::vec3(0, 0, 3), glm::vec3(0), glm::vec3(0, 1, 0));
+    p.projection = glm::perspective(glm::radians(45.0f), 16.0f / 12.0f, 0.1f, 100.0f);
+    p.lights = {scanrast::point_light({2, 3, 4}, glm::vec3(1))};
+    scanrast::draw(fb, scanrast::uv_sphere(8, 16), p);
+    scanrast::write_image(path, fb);
+
+    const scanrast::Framebuffer back = scanrast::read_image_rgba8(path);
+    if (back.width() != fb.width() || back.height() != fb.height()) {
+        std::fprintf(stderr, "%s: read back %d x %d\n", path.c_str(), back.width(), back.height());
+        return 1;
+    }
+    int lit = 0;
+    for (int y = 0; y < fb.height(); ++y)
+        for (int x = 0; x < fb.width(); ++x) {
+            const scanrast::Rgba8 a = fb.colour(x, y), b = back.colour(x, y);
+            if (a.r != b.r || a.g != b.g || a.b != b.b || a.a != b.a) {
+                std::fprintf(stderr, "%s: pixel (%d, %d) differs\n", path.c_str(), x, y);
+                return 1;
+            }
+            lit += (a.r | a.g | a.b) != 0;
+        }
+    if (lit == 0) {
+        std::fprintf(stderr, "the sphere covered no pixel\n");
+        return 1;
+    }
+    std::printf("%s: %d x %d, %d pixels lit, read back identical\n", path.c_str(), back.width(), back.height(), lit);
+    return 0;
+}
