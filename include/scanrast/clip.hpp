@@ -11,6 +11,7 @@
 // frustum (|x|, |y| <= w included) are rejected without clipping.
 
 #include "detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <algorithm>
 #include <array>
@@ -348,3 +349,4 @@ inline ClipPolygon clip_triangle(const ClipVolume& v, const ClipVertex& a, const
 }
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20

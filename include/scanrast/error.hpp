@@ -4,6 +4,7 @@
 // before any pixel changes.
 
 #include "detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <stdexcept>
 #include <string>
@@ -16,3 +17,4 @@ public:
 };
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20

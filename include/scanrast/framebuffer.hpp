@@ -7,6 +7,7 @@
 // goes to an image file as it is.
 
 #include "detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <algorithm>
 #include <cmath>
@@ -108,3 +109,4 @@ using Framebuffer = BasicFramebuffer<Rgba8>;         // RGBA8 colour
 using FramebufferF = BasicFramebuffer<glm::vec4>;    // RGBA32F colour
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20

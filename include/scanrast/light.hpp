@@ -4,6 +4,7 @@
 // attenuation 1 / (a + b d + c d^2); an area light as a grid of point lights.
 
 #include "detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <cmath>
 #include <cstddef>
@@ -150,3 +151,4 @@ inline Light to_eye_space(Light l, const glm::mat4& view) {
 }
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20

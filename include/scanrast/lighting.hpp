@@ -20,6 +20,7 @@
 // specular light: the colour is emission plus the ambient terms.
 
 #include "detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <cmath>
 #include <limits>
@@ -158,3 +159,4 @@ inline glm::vec3 illuminate(const LightingEnvironment& env, const Material& m, g
 }
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20

@@ -5,6 +5,7 @@
 // shininess is the specular exponent (the table's fraction x 128).
 
 #include "detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <array>
 #include <string>
@@ -175,3 +176,4 @@ inline Material by_name(std::string_view name) {
 }  // namespace materials
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20

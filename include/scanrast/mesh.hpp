@@ -3,6 +3,7 @@
 // and the generators the examples and benchmark scenes use.
 
 #include "detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <cmath>
 #include <cstdint>
@@ -125,3 +126,4 @@ inline void append(Mesh& a, const Mesh& b) {
 }
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20

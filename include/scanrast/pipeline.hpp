@@ -17,6 +17,7 @@
 #include <type_traits>
 
 #include "detail/config.hpp"
+#if SCANRAST_CXX20
 #include "fast/renderer.hpp"
 #include "framebuffer.hpp"
 #include "mesh.hpp"
@@ -59,3 +60,4 @@ Stats draw(BasicFramebuffer<Colour>& fb, const Mesh& mesh, const Pipeline& p) {
 }
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20

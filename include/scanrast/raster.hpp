@@ -10,6 +10,7 @@
 // always linear in screen space.
 
 #include "detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <algorithm>
 #include <array>
@@ -238,3 +239,4 @@ void for_each_folded_pixel(const FoldedPolygon& f, const PixelRect& clip, Visit&
 }
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20

@@ -15,6 +15,7 @@
 
 #include "clip.hpp"
 #include "detail/config.hpp"
+#if SCANRAST_CXX20
 #include "framebuffer.hpp"
 #include "mesh.hpp"
 #include "raster.hpp"
@@ -153,3 +154,4 @@ Stats draw_reference(BasicFramebuffer<Colour>& fb, const Mesh& mesh, const Pipel
 }
 
 }  // namespace scanrast::detail
+#endif  // SCANRAST_CXX20

@@ -4,6 +4,7 @@
 // everything but image file I/O (scanrast/io/image.hpp).
 
 #include "detail/config.hpp"
+#if SCANRAST_CXX20
 #include "clip.hpp"
 #include "error.hpp"
 #include "fast/renderer.hpp"
@@ -20,3 +21,4 @@
 #include "shading.hpp"
 #include "state.hpp"
 #include "vertex.hpp"
+#endif  // SCANRAST_CXX20

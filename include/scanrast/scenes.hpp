@@ -6,6 +6,7 @@
 // clear to (0, 0, 0, 1) and depth 1.
 
 #include "detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <array>
 #include <cmath>
@@ -168,3 +169,4 @@ Stats render(const Scene& s, BasicFramebuffer<Colour>& fb, LightingModel model =
 }
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20

@@ -16,6 +16,7 @@
 // two triangles owns each pixel.
 
 #include "detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <algorithm>
 #include <array>
@@ -271,3 +272,4 @@ inline SetupStatus setup_triangle(const SetupInput& v0, const SetupInput& v1, co
 }
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20

@@ -10,6 +10,7 @@
 // draw_triangles(); draw() uses it for Shading::phong.
 
 #include "detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <glm/glm.hpp>
 
@@ -35,3 +36,4 @@ struct PhongShader {
 };
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "detail/config.hpp"
+#if SCANRAST_CXX20
 #include "detail/numeric.hpp"
 #include "framebuffer.hpp"
 #include "light.hpp"
@@ -120,3 +121,4 @@ inline std::vector<Light> eye_space_lights(const Pipeline& p) {
 }
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20

@@ -3,6 +3,7 @@
 // lighting in eye space, projection to clip space.
 
 #include "detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <algorithm>
 #include <cmath>
@@ -119,3 +120,4 @@ inline void vertex_stage(const Mesh& mesh, const Transform& transform, const Ver
 }
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20

@@ -29,8 +29,8 @@
 # strict:           builds strict/: every public header on its own and the
 #                   README's example, with -Wall ... -Werror, scanrast's
 #                   include directory a plain -I; runs the example.
-# cxx17:            compiles each top-level public header with -std=c++17 with
-#                   each compiler: exactly one error, naming C++20.
+# cxx17:            compiles each public header with -std=c++17 with each
+#                   compiler: exactly one error, naming C++20.
 cmake_minimum_required(VERSION 3.20)
 
 foreach(var IN ITEMS MODE SCANRAST_SOURCE_DIR WORK_DIR CXX_COMPILER)
@@ -71,7 +71,7 @@ endfunction()
 
 if(MODE STREQUAL "cxx17")
   string(REPLACE "|" ";" compilers "${CXX_COMPILER}")
-  file(GLOB headers RELATIVE "${SCANRAST_SOURCE_DIR}/include"
+  file(GLOB_RECURSE headers RELATIVE "${SCANRAST_SOURCE_DIR}/include"
     "${SCANRAST_SOURCE_DIR}/include/scanrast/*.hpp")
   list(SORT headers)
   foreach(cxx IN LISTS compilers)
@@ -82,9 +82,9 @@ if(MODE STREQUAL "cxx17")
       execute_process(
         COMMAND "${cxx}" -std=c++17 -fsyntax-only "-I${SCANRAST_SOURCE_DIR}/include" "${source}"
         RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
-      # Lines naming an error (not error.hpp), but for clang's summary of exactly one.
-      string(REGEX MATCHALL "[^\n]*error[: ][^\n]*" errors "${out}")
-      list(FILTER errors EXCLUDE REGEX "^1 error generated\\.$")
+      # Error diagnostics ("file:line:col: error: ..."; the quoted source line
+      # and clang's "1 error generated." are not counted).
+      string(REGEX MATCHALL "[^\n]*: (fatal )?error:[^\n]*" errors "${out}")
       list(LENGTH errors count)
       if(rc EQUAL 0 OR NOT out MATCHES "scanrast needs C\\+\\+20" OR NOT count EQUAL 1)
         fail("${cxx} -std=c++17 with <${header}>: expected one error naming C++20 (exit ${rc}, "

@@ -3,6 +3,7 @@
 // lines and vector loads never straddle one at a row start.
 
 #include "config.hpp"
+#if SCANRAST_CXX20
 
 #include <cstddef>
 #include <new>
@@ -31,3 +32,4 @@ template <class T>
 using aligned_vector = std::vector<T, AlignedAllocator<T>>;
 
 }  // namespace scanrast::detail
+#endif  // SCANRAST_CXX20

@@ -7,6 +7,11 @@
 #else
 #define SCANRAST_CPLUSPLUS __cplusplus
 #endif
+// GCC and clang go on compiling after #error, so every header's body is
+// inside #if SCANRAST_CXX20: the #error is the only error.
 #if SCANRAST_CPLUSPLUS < 202002L
 #error "scanrast needs C++20: compile with -std=c++20 (or /std:c++20)"
+#define SCANRAST_CXX20 0
+#else
+#define SCANRAST_CXX20 1
 #endif

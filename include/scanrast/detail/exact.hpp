@@ -5,6 +5,7 @@
 // catastrophic cancellation of a + t (b - a) when a and b are 1e38 apart.
 
 #include "config.hpp"
+#if SCANRAST_CXX20
 
 #include <array>
 #include <cmath>
@@ -80,3 +81,4 @@ Expansion<N> difference(const Expansion<A>& a, const Expansion<B>& b) noexcept {
 }
 
 }  // namespace scanrast::detail
+#endif  // SCANRAST_CXX20

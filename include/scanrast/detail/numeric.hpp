@@ -2,6 +2,7 @@
 // Small numeric helpers shared by the stages.
 
 #include "config.hpp"
+#if SCANRAST_CXX20
 
 #include <cmath>
 #include <cstdint>
@@ -76,3 +77,4 @@ inline void fill_words(void* p, std::uint32_t value, std::size_t n) noexcept {
 }
 
 }  // namespace scanrast::detail
+#endif  // SCANRAST_CXX20

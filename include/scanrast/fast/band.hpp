@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "../detail/config.hpp"
+#if SCANRAST_CXX20
 #include "../raster.hpp"
 #include "../shading.hpp"
 #include "bin.hpp"
@@ -128,3 +129,4 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
 }
 
 }  // namespace scanrast::fast
+#endif  // SCANRAST_CXX20

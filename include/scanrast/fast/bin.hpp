@@ -15,6 +15,7 @@
 
 #include "../clip.hpp"
 #include "../detail/config.hpp"
+#if SCANRAST_CXX20
 #include "../mesh.hpp"
 #include "../setup.hpp"
 #include "../state.hpp"
@@ -234,7 +235,7 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
     bool any_visible = false, any_culled = false;
     for (int k = 1; k + 1 < poly.count; ++k) {
         if (!(fan.keep & (1u << (k - 1)))) continue;
-        const auto at = [&](int i) { return base + std::uint32_t((fan.apex + i) % poly.count); };
+        const auto at = [&](int offset) { return base + std::uint32_t((fan.apex + offset) % poly.count); };
         const SetupStatus s = bin_triangle(c, scissor, c.pool, at(0), at(k), at(k + 1), at(0), bands);
         any_visible |= s == SetupStatus::visible;
         any_culled |= s == SetupStatus::culled;
@@ -486,3 +487,4 @@ inline std::uint32_t light_indexed(FastDraw& d, std::size_t begin, std::size_t e
 }
 
 }  // namespace scanrast::fast
+#endif  // SCANRAST_CXX20

@@ -14,6 +14,7 @@
 // sees its fragments in submission order.
 
 #include "../detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <bit>
 #include <cstdint>
@@ -187,3 +188,4 @@ inline void rasterize_group(const PackedVertex*, const TriangleGroup&, const Ras
 #endif
 
 }  // namespace scanrast::fast
+#endif  // SCANRAST_CXX20

@@ -7,6 +7,7 @@
 // path is written once over these types; the choice changes no public type.
 
 #include "../detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <bit>
 #include <cmath>
@@ -837,3 +838,4 @@ inline constexpr float pow_relative_error_bound = 2e-5f;
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
+#endif  // SCANRAST_CXX20

@@ -9,6 +9,7 @@
 // Attributes come from barycentrics in float lanes.
 
 #include "../detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <algorithm>
 #include <bit>
@@ -514,3 +515,4 @@ inline ShadeCounts rasterize_band(const FastTriangle& t, const RasterState& s, c
 }
 
 }  // namespace scanrast::fast
+#endif  // SCANRAST_CXX20

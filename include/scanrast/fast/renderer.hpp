@@ -32,6 +32,7 @@
 #include <glm/glm.hpp>
 
 #include "../detail/config.hpp"
+#if SCANRAST_CXX20
 #include "../detail/numeric.hpp"
 #include "../framebuffer.hpp"
 #include "../mesh.hpp"
@@ -253,3 +254,4 @@ inline Stats draw(Framebuffer& fb, const Mesh& mesh, const Pipeline& p) {
 }  // namespace fast
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20

@@ -10,6 +10,7 @@
 // for a wake-up through the kernel.
 
 #include "../detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <atomic>
 #include <chrono>
@@ -129,3 +130,4 @@ private:
 };
 
 }  // namespace scanrast::fast
+#endif  // SCANRAST_CXX20

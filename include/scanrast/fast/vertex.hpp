@@ -8,6 +8,7 @@
 // error of simd::pow.
 
 #include "../detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <algorithm>
 #include <cmath>
@@ -163,48 +164,48 @@ inline V3 transform(const glm::mat3& m, const V3& n) {
 }
 
 // unit_or_zero of K vectors; where all are ordinary, K rsqrts side by side.
-template <int K>
+template <std::size_t K>
 inline void unit_or_zero(V3 (&v)[K]) {
     F len2[K];
     bool ordinary = true;
-    for (int j = 0; j < K; ++j) {
+    for (std::size_t j = 0; j < K; ++j) {
         len2[j] = dot(v[j], v[j]);
         ordinary = ordinary && ((len2[j] > F::set1(1e-30f)) & (len2[j] < F::set1(1e30f))).all();
     }
-    for (int j = 0; j < K; ++j) v[j] = ordinary ? v[j] * simd::rsqrt(len2[j]) : unit_or_zero(v[j]);
+    for (std::size_t j = 0; j < K; ++j) v[j] = ordinary ? v[j] * simd::rsqrt(len2[j]) : unit_or_zero(v[j]);
 }
 
 // The lighting equations of lighting.hpp over lanes (see there for each
 // term), for K batches at once: each step is done for every batch before
 // the next, so that K independent dependency chains (a light's is a few
 // hundred cycles deep: square roots, reciprocals, pow) run side by side.
-template <int K>
+template <std::size_t K>
 inline void illuminate(const VertexUniforms& u, const V3 (&p)[K], const V3 (&n)[K], V3 (&out)[K]) {
     const Material& m = u.material;
     const F zero = F::set1(0.0f), one = F::set1(1.0f), shininess = F::set1(m.shininess);
     V3 c[K], view[K];
-    for (int j = 0; j < K; ++j) {
+    for (std::size_t j = 0; j < K; ++j) {
         c[j] = splat(emission_and_global_ambient(m, u.global_ambient));
         view[j] = {zero - p[j].x, zero - p[j].y, zero - p[j].z};
     }
     unit_or_zero(view);
-    for (int j = 0; j < K; ++j)  // the eye itself: look along +z
+    for (std::size_t j = 0; j < K; ++j)  // the eye itself: look along +z
         view[j].z = simd::select(dot(view[j], view[j]) == zero, one, view[j].z);
     for (const PreparedLight& light : u.lights_prepared) {
         V3 l[K];
         F k[K];  // attenuation x spot
         if (light.directional) {
-            for (int j = 0; j < K; ++j) l[j] = splat(light.direction), k[j] = one;
+            for (std::size_t j = 0; j < K; ++j) l[j] = splat(light.direction), k[j] = one;
         } else {
             V3 towards[K];
             F d2[K], d[K];
             bool ordinary = true;
-            for (int j = 0; j < K; ++j) {
+            for (std::size_t j = 0; j < K; ++j) {
                 towards[j] = splat(light.position) - p[j];
                 d2[j] = dot(towards[j], towards[j]);
                 ordinary = ordinary && ((d2[j] > F::set1(1e-30f)) & (d2[j] < F::set1(1e30f))).all();
             }
-            for (int j = 0; j < K; ++j) {
+            for (std::size_t j = 0; j < K; ++j) {
                 if (ordinary) {  // the common case: 1 / d from one rsqrt, and d = d^2 / d
                     const F inv_d = simd::rsqrt(d2[j]);
                     d[j] = d2[j] * inv_d;
@@ -216,11 +217,11 @@ inline void illuminate(const VertexUniforms& u, const V3 (&p)[K], const V3 (&n)[
                 }
             }
             const Attenuation& a = light.attenuation;
-            for (int j = 0; j < K; ++j)
+            for (std::size_t j = 0; j < K; ++j)
                 k[j] = simd::rcp(
                     simd::fmadd(simd::fmadd(F::set1(a.quadratic), d[j], F::set1(a.linear)), d[j], F::set1(a.constant)));
             if (light.spot) {
-                for (int j = 0; j < K; ++j) {
+                for (std::size_t j = 0; j < K; ++j) {
                     const F cos_angle = zero - dot(l[j], splat(light.axis));
                     const M inside = cos_angle >= F::set1(light.cos_cutoff);
                     k[j] = k[j] * simd::select(inside, simd::pow(simd::max(cos_angle, zero), F::set1(light.spot_exponent)),
@@ -229,20 +230,20 @@ inline void illuminate(const VertexUniforms& u, const V3 (&p)[K], const V3 (&n)[
             }
         }
         F n_dot_l[K], spec_base[K];
-        for (int j = 0; j < K; ++j) n_dot_l[j] = dot(n[j], l[j]);
+        for (std::size_t j = 0; j < K; ++j) n_dot_l[j] = dot(n[j], l[j]);
         if (u.model == LightingModel::phong) {
-            for (int j = 0; j < K; ++j) {
+            for (std::size_t j = 0; j < K; ++j) {
                 const V3 r = n[j] * (F::set1(2.0f) * n_dot_l[j]) - l[j];  // mirror direction
                 spec_base[j] = simd::max(dot(view[j], r), zero);
             }
         } else {
             V3 h[K];  // Blinn's half vector
-            for (int j = 0; j < K; ++j) h[j] = l[j] + view[j];
+            for (std::size_t j = 0; j < K; ++j) h[j] = l[j] + view[j];
             unit_or_zero(h);
-            for (int j = 0; j < K; ++j) spec_base[j] = simd::max(dot(n[j], h[j]), zero);
+            for (std::size_t j = 0; j < K; ++j) spec_base[j] = simd::max(dot(n[j], h[j]), zero);
         }
         const glm::vec3 &ka = light.ka, &kd = light.kd, &ks = light.ks;
-        for (int j = 0; j < K; ++j) {
+        for (std::size_t j = 0; j < K; ++j) {
             const M lit = n_dot_l[j] > zero;
             const F spec = simd::select(lit, simd::pow(spec_base[j], shininess), zero);
             const F diff = simd::select(lit, n_dot_l[j], zero);
@@ -253,7 +254,7 @@ inline void illuminate(const VertexUniforms& u, const V3 (&p)[K], const V3 (&n)[
             c[j].z = c[j].z + simd::fmadd(F::set1(ka.z), ambient_k, simd::fmadd(F::set1(kd.z), dk, F::set1(ks.z) * sk));
         }
     }
-    for (int j = 0; j < K; ++j) out[j] = {simd::clamp01(c[j].x), simd::clamp01(c[j].y), simd::clamp01(c[j].z)};
+    for (std::size_t j = 0; j < K; ++j) out[j] = {simd::clamp01(c[j].x), simd::clamp01(c[j].y), simd::clamp01(c[j].z)};
 }
 
 inline V3 illuminate(const VertexUniforms& u, const V3& p, const V3& n) {
@@ -390,15 +391,15 @@ inline std::uint32_t fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u
                                             y < D::set1(cv.bottom) * wd, y > D::set1(cv.top) * wd,
                                             x < -wd, x > wd, y < -wd, y > wd};
             std::uint32_t outside = 0;
-            for (const std::uint32_t b : bits) outside |= b;
+            for (const std::uint32_t plane : bits) outside |= plane;
             if (outside == 0) {  // the common case: every lane inside every plane
                 for (int j = 0; j < DW; ++j) code[h + j] = 0;
                 continue;
             }
             // Byte j of spread(bits) is bit j of bits: eight lanes' codes at once.
             std::uint64_t low = 0, high = 0;
-            for (int b = 0; b < 8; ++b) low |= spread_bits(bits[b]) << b;
-            for (int b = 8; b < 11; ++b) high |= spread_bits(bits[b]) << (b - 8);
+            for (int plane = 0; plane < 8; ++plane) low |= spread_bits(bits[plane]) << plane;
+            for (int plane = 8; plane < 11; ++plane) high |= spread_bits(bits[plane]) << (plane - 8);
             for (int j = 0; j < DW; ++j)
                 code[h + j] = std::uint32_t(((low >> (8 * j)) & 0xffu) | (((high >> (8 * j)) & 0xffu) << 8));
         }
@@ -441,3 +442,4 @@ inline std::uint32_t fast_vertex_stage(const Mesh& mesh, const VertexUniforms& u
 }
 
 }  // namespace scanrast::fast
+#endif  // SCANRAST_CXX20

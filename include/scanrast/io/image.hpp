@@ -4,6 +4,7 @@
 // read an image back. This is the only scanrast header that needs OIIO.
 
 #include "../detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <cstdint>
 #include <memory>
@@ -67,3 +68,4 @@ inline Framebuffer read_image_rgba8(const std::string& path) {
 }
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20

@@ -11,6 +11,7 @@
 // (window row 0 first, as glReadPixels returns them).
 
 #include "../detail/config.hpp"
+#if SCANRAST_CXX20
 
 #include <bit>
 #include <cstdint>
@@ -130,3 +131,4 @@ Stats render_raw(const RawTriangles& raw, BasicFramebuffer<Colour>& fb) {
 }
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20
