@@ -33,6 +33,7 @@
 #include <glm/glm.hpp>
 
 #include "../detail/config.hpp"
+#if SCANRAST_CXX20
 #include "../detail/numeric.hpp"
 #include "../framebuffer.hpp"
 #include "../mesh.hpp"
@@ -358,3 +359,4 @@ inline Stats draw_clip(Framebuffer& fb, std::span<const ClipVertex> vertices, st
 }  // namespace fast
 
 }  // namespace scanrast
+#endif  // SCANRAST_CXX20
