@@ -329,10 +329,12 @@ TEST_CASE("area_light: bad input throws scanrast::error naming the parameter") {
         std::vector<Light> (*make)();
     };
     static const glm::vec3 sc{0.0f, 1.5f, 0.0f}, su{3.0f, 0.0f, 0.0f}, sv{0.0f, 0.0f, 2.0f}, sw(1.0f);
-    const std::array<Bad, 17> bad{{
+    const std::array<Bad, 19> bad{{
         {"samples_per_side", [] { return scanrast::area_light(sc, su, sv, 0, sw); }},
         {"samples_per_side", [] { return scanrast::area_light(sc, su, sv, -3, sw); }},
         {"samples_per_side", [] { return scanrast::area_light(sc, su, sv, INT_MIN, sw); }},
+        {"samples_per_side", [] { return scanrast::area_light(sc, su, sv, scanrast::max_area_light_samples + 1, sw); }},
+        {"samples_per_side", [] { return scanrast::area_light(sc, su, sv, INT_MAX, sw); }},
         {"centre", [] { return scanrast::area_light({qnan, 0, 0}, su, sv, 2, sw); }},
         {"centre", [] { return scanrast::area_light({0, 0, -infinity}, su, sv, 2, sw); }},
         {"edge_u", [] { return scanrast::area_light(sc, {0, qnan, 0}, sv, 2, sw); }},
@@ -359,4 +361,6 @@ TEST_CASE("area_light: bad input throws scanrast::error naming the parameter") {
         CHECK(contains(msg, "area_light"));
         CHECK(contains(msg, b.name));
     }
+    CHECK(scanrast::area_light(sc, su, sv, scanrast::max_area_light_samples, sw).size() ==
+          std::size_t(scanrast::max_area_light_samples) * std::size_t(scanrast::max_area_light_samples));
 }

@@ -100,6 +100,9 @@ inline void validate(const Light& l, std::string_view where = "light") {
     if (l.is_spot() && glm::dot(l.spot_direction, l.spot_direction) == 0.0f) fail(".spot_direction is zero");
 }
 
+// 256 x 256 point lights: far more than a picture needs, and few enough to allocate.
+inline constexpr int max_area_light_samples = 256;
+
 // An area light: the rectangle centre +- edge_u / 2 +- edge_v / 2 (any
 // parallelogram works alike), sampled as n x n point lights (n =
 // samples_per_side) at the centres of its grid cells, the midpoint rule, each
@@ -107,14 +110,17 @@ inline void validate(const Light& l, std::string_view where = "light") {
 // like one point light of that colour. It returns the point lights rather than a light of a
 // new kind so that the lighting equations, validate() and to_eye_space() need
 // no new case; the cost is n^2 lights per area light.
-// Throws scanrast::error naming the parameter: samples_per_side < 1, a NaN or
+// Throws scanrast::error naming the parameter: samples_per_side outside 1..256, a NaN or
 // infinity, a zero-area rectangle (zero or parallel edges: no area to spread
 // the light over, most likely a mistake), attenuation that validate() rejects,
 // or a rectangle reaching beyond the float range.
+
 inline std::vector<Light> area_light(glm::vec3 centre, glm::vec3 edge_u, glm::vec3 edge_v, int samples_per_side,
                                      glm::vec3 colour, glm::vec3 ambient = glm::vec3(0.0f), Attenuation k = {}) {
     const auto fail = [](const std::string& why) { throw error("area_light: " + why); };
-    if (samples_per_side < 1) fail("samples_per_side must be at least 1, not " + std::to_string(samples_per_side));
+    if (samples_per_side < 1 || samples_per_side > max_area_light_samples)
+        fail("samples_per_side must be in 1.." + std::to_string(max_area_light_samples) + ", not " +
+             std::to_string(samples_per_side));
     if (!detail::all_finite(centre)) fail("centre is not finite");
     if (!detail::all_finite(edge_u)) fail("edge_u is not finite");
     if (!detail::all_finite(edge_v)) fail("edge_v is not finite");
