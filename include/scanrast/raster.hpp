@@ -192,12 +192,10 @@ inline SetupStatus setup_folded(const SetupInput* in, const std::int64_t* x, con
                                 FrontFace front, FoldedPolygon& out) noexcept {
     out.count = 0;
     out.bounds = {0, 0, 0, 0};
-    const bool front_facing = (front == FrontFace::ccw) == (fan.winding > 0);
-    if ((cull == CullMode::back && !front_facing) || (cull == CullMode::front && front_facing))
-        return SetupStatus::culled;
+    if (!cull_keeps(cull, front, fan.winding > 0, fan.winding < 0)) return SetupStatus::culled;
     for (int i = 1; i + 1 < n; ++i) {
         const int a = fan.apex, b = (fan.apex + i) % n, c = (fan.apex + i + 1) % n;
-        const std::int64_t area = (x[b] - x[a]) * (y[c] - y[a]) - (x[c] - x[a]) * (y[b] - y[a]);
+        const std::int64_t area = signed_area2(x[a], y[a], x[b], y[b], x[c], y[c]);
         TriangleSetup& t = out.pieces[std::size_t(out.count)];
         if (area == 0 || setup_triangle(in[a], in[b], in[c], viewport, scissor, CullMode::none, front, t) !=
                              SetupStatus::visible)

@@ -52,6 +52,33 @@ inline void validate(const Viewport& v) {
 enum class CullMode { none, back, front };
 enum class FrontFace { ccw, cw };
 
+// Twice the signed area of the triangle (x0, y0), (x1, y1), (x2, y2): the
+// edge function of the edge from vertex 0 to vertex 1 at vertex 2, > 0 when
+// the triangle is counter-clockwise in window coordinates (y up). For any
+// type with + - * (64-bit integers, int32 or double lanes); exact for
+// snapped coordinates in 64 bits.
+template <class T>
+constexpr T signed_area2(T x0, T y0, T x1, T y1, T x2, T y2) noexcept {
+    return (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+}
+
+// Facing and culling from the winding (the sign of the snapped area):
+// `ccw` where it is > 0, `cw` where it is < 0, as bool for one triangle or
+// as bit masks for lanes of triangles. A triangle is front-facing when it
+// winds as FrontFace says; CullMode::back removes the others,
+// CullMode::front the front-facing ones. cull_keeps gives the triangles that
+// are kept (a zero area is neither ccw nor cw: never kept).
+template <class Mask>
+constexpr Mask front_facing(FrontFace front, Mask ccw, Mask cw) noexcept {
+    return front == FrontFace::ccw ? ccw : cw;
+}
+template <class Mask>
+constexpr Mask cull_keeps(CullMode cull, FrontFace front, Mask ccw, Mask cw) noexcept {
+    return cull == CullMode::back    ? front_facing(front, ccw, cw)
+           : cull == CullMode::front ? front_facing(front, cw, ccw)
+                                     : Mask(ccw | cw);
+}
+
 // A vertex after the perspective divide: NDC position and 1/w.
 struct NdcVertex {
     glm::vec3 ndc{0.0f};
@@ -127,7 +154,7 @@ inline Fan fan_pieces(const std::int64_t* x, const std::int64_t* y, int count) n
         int opposite = 0;
         for (int i = 1; i + 1 < count; ++i) {
             const int p = (apex + i) % count, q = (apex + i + 1) % count;
-            const std::int64_t area = (x[p] - x[apex]) * (y[q] - y[apex]) - (x[q] - x[apex]) * (y[p] - y[apex]);
+            const std::int64_t area = signed_area2(x[apex], y[apex], x[p], y[p], x[q], y[q]);
             if (area != 0 && (area > 0) == (total > 0)) f.keep |= 1u << (i - 1);
             opposite += area != 0 && (area > 0) != (total > 0);
         }
@@ -242,12 +269,11 @@ inline SetupStatus setup_triangle(const SetupInput& v0, const SetupInput& v1, co
         out.vertices[std::size_t(i)] = *in[i]->vertex;
     }
     // Twice the signed area; > 0 is counter-clockwise in window coordinates (y up).
-    std::int64_t area = (out.x[1] - out.x[0]) * (out.y[2] - out.y[0]) - (out.x[2] - out.x[0]) * (out.y[1] - out.y[0]);
+    std::int64_t area = signed_area2(out.x[0], out.y[0], out.x[1], out.y[1], out.x[2], out.y[2]);
     if (area == 0) return SetupStatus::degenerate;
     const bool ccw = area > 0;
-    out.front_facing = (front == FrontFace::ccw) == ccw;
-    if ((cull == CullMode::back && !out.front_facing) || (cull == CullMode::front && out.front_facing))
-        return SetupStatus::culled;
+    out.front_facing = front_facing(front, ccw, !ccw);
+    if (!cull_keeps(cull, front, ccw, !ccw)) return SetupStatus::culled;
     if (!ccw) {  // make it counter-clockwise, keeping each vertex's attributes
         std::swap(out.x[1], out.x[2]);
         std::swap(out.y[1], out.y[2]);

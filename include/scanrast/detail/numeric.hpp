@@ -4,6 +4,7 @@
 #include "config.hpp"
 
 #include <cmath>
+#include <concepts>
 #include <cstdint>
 #include <string>
 
@@ -12,6 +13,29 @@
 #include "../error.hpp"
 
 namespace scanrast::detail {
+
+// The integer operations beyond + - * & | that the rules shared by both paths
+// (setup.hpp, framebuffer.hpp) are written in: here for a scalar integer, in
+// fast/lanes.hpp for the fast path's int32 lanes, so that each rule is
+// written once. A mask is bool here, a lane mask there.
+template <class T>
+struct IntOps;
+
+template <std::integral T>
+struct IntOps<T> {
+    using Mask = bool;
+    static constexpr T splat(std::int32_t c) noexcept { return T(c); }
+    static constexpr T min(T a, T b) noexcept { return b < a ? b : a; }
+    static constexpr T max(T a, T b) noexcept { return b > a ? b : a; }
+    template <int S>
+    static constexpr T shr(T a) noexcept {  // floor(a / 2^S): C++20's >> is arithmetic
+        return T(a >> S);
+    }
+    static constexpr Mask ge(T a, T b) noexcept { return a >= b; }
+    static constexpr Mask both(Mask a, Mask b) noexcept { return a && b; }
+    static constexpr Mask either(Mask a, Mask b) noexcept { return a || b; }
+    static constexpr T select(Mask m, T a, T b) noexcept { return m ? a : b; }
+};
 
 // Clamp to [0, 1] with NaN going to 0, so no NaN ever reaches a colour buffer.
 inline float saturate(float x) noexcept { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; }

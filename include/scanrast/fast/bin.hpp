@@ -172,13 +172,10 @@ inline void bin_mesh_triangle(TriChunk& c, const PixelRect& scissor, const Pixel
 inline SetupStatus bin_triangle(TriChunk& c, const PixelRect& scissor, const VertexArrays& src, std::uint32_t i0,
                                 std::uint32_t i1, std::uint32_t i2, std::uint32_t provoking, int bands) {
     const PackedVertex &v0 = src.v[i0], &v1 = src.v[i1], &v2 = src.v[i2];
-    const std::int64_t x0 = v0.x, y0 = v0.y, x1 = v1.x, y1 = v1.y, x2 = v2.x, y2 = v2.y;
-    const std::int64_t area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+    const std::int64_t area = signed_area2<std::int64_t>(v0.x, v0.y, v1.x, v1.y, v2.x, v2.y);
     if (area == 0) return SetupStatus::degenerate;
     const bool ccw = area > 0;
-    const bool front = (c.draw->front_face == FrontFace::ccw) == ccw;
-    if ((c.draw->cull == CullMode::back && !front) || (c.draw->cull == CullMode::front && front))
-        return SetupStatus::culled;
+    if (!cull_keeps(c.draw->cull, c.draw->front_face, ccw, !ccw)) return SetupStatus::culled;
     const PixelRect box = intersect(pixel_box(v0, v1, v2), scissor);
     if (box.empty()) return SetupStatus::visible;
     const std::uint32_t v[3] = {i0, ccw ? i1 : i2, ccw ? i2 : i1};
@@ -296,7 +293,7 @@ inline std::uint32_t covers_no_pixel(simd::I xa, simd::I ya, simd::I xb, simd::I
     if (!small.any()) return 0;
     // Counter-clockwise: a clockwise triangle's second and third vertex
     // swapped, as its record has them.
-    const M cw = ~((xb - xa) * (yc - ya) - (xc - xa) * (yb - ya) >= zero);
+    const M cw = ~(signed_area2(xa, ya, xb, yb, xc, yc) >= zero);
     const auto pick = [](M m, I a, I b) { return simd::as_int(simd::select(m, simd::as_float(a), simd::as_float(b))); };
     const I x[3] = {xa, pick(cw, xc, xb), pick(cw, xb, xc)}, y[3] = {ya, pick(cw, yc, yb), pick(cw, yb, yc)};
     const I masks = tile_coverage(lane_edges(x, y, x0.shl<subpixel_bits>(), y0.shl<subpixel_bits>()), w, h, small);
@@ -310,10 +307,6 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
     const VertexArrays& va = d.vertices;
     const PackedVertex* vp = va.v.data();
     const std::uint32_t* idx = d.mesh->indices.data();
-    // The sign of the window-space area that culling removes (0: none):
-    // counter-clockwise (> 0) is the back when clockwise is the front.
-    const bool ccw_front = d.front_face == FrontFace::ccw;
-    const int cull_area_sign = d.cull == CullMode::none ? 0 : (d.cull == CullMode::back) == ccw_front ? -1 : 1;
     const std::size_t vertex_count = d.mesh->positions.size();
     // Counted in locals: the records and bins written below could alias c.stats.
     std::uint64_t non_finite = 0, outside = 0, degenerate = 0, culled = 0, rasterized = 0;
@@ -344,13 +337,12 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
             }
         }
         // The facing test first, here: most triangles of a closed mesh stop at it.
-        const std::int64_t area = (std::int64_t(v1.x) - v0.x) * (std::int64_t(v2.y) - v0.y) -
-                                  (std::int64_t(v2.x) - v0.x) * (std::int64_t(v1.y) - v0.y);
+        const std::int64_t area = signed_area2<std::int64_t>(v0.x, v0.y, v1.x, v1.y, v2.x, v2.y);
         if (area == 0) {
             ++degenerate;
             return true;
         }
-        if (cull_area_sign != 0 && (area > 0 ? 1 : -1) == cull_area_sign) {
+        if (!cull_keeps(d.cull, d.front_face, area > 0, area < 0)) {
             ++culled;
             return true;
         }
@@ -396,22 +388,21 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
             const simd::M small = (dx1 >= neg_lim) & (lim >= dx1) & (dy1 >= neg_lim) & (lim >= dy1) &
                                   (dx2 >= neg_lim) & (lim >= dx2) & (dy2 >= neg_lim) & (lim >= dy2);
             if (small.all()) {
-                const I area = dx1 * dy2 - dx2 * dy1;
+                const I area = signed_area2(xa, ya, xb, yb, xc, yc);
                 pos = (area >= I::set1(1)).bits();
                 neg = (I::set1(-1) >= area).bits();
             } else {
                 for (int h = 0; h < N; h += DW) {
                     using simd::D;
-                    const D x0 = D::load_int(x[0] + h), y0 = D::load_int(y[0] + h);
-                    const D area = (D::load_int(x[1] + h) - x0) * (D::load_int(y[2] + h) - y0) -
-                                   (D::load_int(x[2] + h) - x0) * (D::load_int(y[1] + h) - y0);
+                    const D area = signed_area2(D::load_int(x[0] + h), D::load_int(y[0] + h), D::load_int(x[1] + h),
+                                                D::load_int(y[1] + h), D::load_int(x[2] + h), D::load_int(y[2] + h));
                     pos |= (area > D::set1(0.0)) << h;
                     neg |= (area < D::set1(0.0)) << h;
                 }
             }
             const std::uint32_t lanes = N >= 32 ? ~0u : (1u << N) - 1u, plain = lanes & ~special;
             const std::uint32_t nonzero = (pos | neg) & plain;
-            std::uint32_t visible = cull_area_sign == 0 ? nonzero : (cull_area_sign < 0 ? pos : neg) & plain;
+            std::uint32_t visible = cull_keeps(d.cull, d.front_face, pos, neg) & plain;
             degenerate += unsigned(std::popcount(plain & ~nonzero));
             culled += unsigned(std::popcount(nonzero & ~visible));
             rasterized += unsigned(std::popcount(visible));

@@ -106,7 +106,7 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
     if (count == 0) return;
     counts.fragments += unsigned(count);
     // Per triangle, the planes as rasterize_tiny sets them up.
-    const I area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+    const I area = signed_area2(x[0], y[0], x[1], y[1], x[2], y[2]);
     const __m512d ones = _mm512_set1_pd(1.0);
     const F inv_area{_mm512_insertf32x8(
         _mm512_castps256_ps512(_mm512_cvtpd_ps(_mm512_div_pd(ones, _mm512_cvtepi32_pd(_mm512_castsi512_si256(area.v))))),

@@ -7,6 +7,7 @@
 // path is written once over these types; the choice changes no public type.
 
 #include "../detail/config.hpp"
+#include "../detail/numeric.hpp"
 
 #include <bit>
 #include <cmath>
@@ -833,6 +834,31 @@ inline F pow(F x, F y) {
 inline constexpr float pow_relative_error_bound = 2e-5f;
 
 }  // namespace scanrast::fast::simd
+
+namespace scanrast::detail {
+
+// The shared rules' integer operations for int32 lanes (see IntOps in
+// detail/numeric.hpp), lane by lane as for a scalar.
+template <>
+struct IntOps<fast::simd::I> {
+    using I = fast::simd::I;
+    using Mask = fast::simd::M;
+    static I splat(std::int32_t c) noexcept { return I::set1(c); }
+    static I min(I a, I b) noexcept { return fast::simd::min(a, b); }
+    static I max(I a, I b) noexcept { return fast::simd::max(a, b); }
+    template <int S>
+    static I shr(I a) noexcept {
+        return a.template shr<S>();
+    }
+    static Mask ge(I a, I b) noexcept { return a >= b; }
+    static Mask both(Mask a, Mask b) noexcept { return a & b; }
+    static Mask either(Mask a, Mask b) noexcept { return a | b; }
+    static I select(Mask m, I a, I b) noexcept {
+        return fast::simd::as_int(fast::simd::select(m, fast::simd::as_float(a), fast::simd::as_float(b)));
+    }
+};
+
+}  // namespace scanrast::detail
 
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop

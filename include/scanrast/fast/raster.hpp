@@ -237,8 +237,7 @@ SCANRAST_LANE_INLINE void tiny_tile(const PackedVertex& v0, const PackedVertex& 
                     (e[1] >= threshold[1]) & (e[2] >= threshold[2]);
     if (!cover.any()) return;
     // The barycentrics and planes as LanePlanes and colour_lanes have them.
-    const std::int64_t area = (std::int64_t(v1.x) - v0.x) * (std::int64_t(v2.y) - v0.y) -
-                              (std::int64_t(v2.x) - v0.x) * (std::int64_t(v1.y) - v0.y);
+    const std::int64_t area = signed_area2<std::int64_t>(v0.x, v0.y, v1.x, v1.y, v2.x, v2.y);
     const F inv_area = F::set1(float(1.0 / double(area)));
     const F l1 = simd::to_float(e[1]) * inv_area, l2 = simd::to_float(e[2]) * inv_area;
     const std::size_t at = std::size_t(bt.height - 1 - y) * std::size_t(bt.width) + std::size_t(x);
