@@ -204,6 +204,31 @@ inline PixelRect intersect(const PixelRect& a, const PixelRect& b) noexcept {
     return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
 }
 
+// The pixel box of a snapped triangle: the pixels whose centres lie within
+// [min, max] of its vertices' coordinates (1/256 pixel, pixel centres at
+// multiples of 256), from (min + 255) >> 8 to (max >> 8) + 1 exclusive
+// (v >> 8 is floor(v / 256)). For scalar integers and int32 lanes.
+template <class T>
+constexpr T first_pixel(T min) noexcept {
+    using O = detail::IntOps<T>;
+    return O::template shr<subpixel_bits>(min + O::splat(std::int32_t(subpixel_one - 1)));
+}
+template <class T>
+constexpr T end_pixel(T max) noexcept {
+    using O = detail::IntOps<T>;
+    return O::template shr<subpixel_bits>(max) + O::splat(1);
+}
+template <class T>
+struct PixelBounds {
+    T x0, y0, x1, y1;  // [x0, x1) x [y0, y1)
+};
+template <class T>
+constexpr PixelBounds<T> pixel_bounds(T xa, T ya, T xb, T yb, T xc, T yc) noexcept {
+    using O = detail::IntOps<T>;
+    return {first_pixel(O::min(xa, O::min(xb, xc))), first_pixel(O::min(ya, O::min(yb, yc))),
+            end_pixel(O::max(xa, O::max(xb, xc))), end_pixel(O::max(ya, O::max(yb, yc)))};
+}
+
 // A triangle ready for the rasterizer: counter-clockwise in window
 // coordinates, edges[i] the edge opposite vertex i, so the barycentric
 // coordinate of vertex i at a pixel is edges[i](px, py) / area.
@@ -287,12 +312,8 @@ inline SetupStatus setup_triangle(const SetupInput& v0, const SetupInput& v1, co
         const std::size_t a = std::size_t((i + 1) % 3), b = std::size_t((i + 2) % 3);
         out.edges[std::size_t(i)] = edge_function(out.x[a], out.y[a], out.x[b], out.y[b]);
     }
-    // Pixel centres 256 px within [min x, max x] of the snapped vertices.
-    const auto [xmin, xmax] = std::minmax({out.x[0], out.x[1], out.x[2]});
-    const auto [ymin, ymax] = std::minmax({out.y[0], out.y[1], out.y[2]});
-    const PixelRect box{int(detail::ceil_div(xmin, subpixel_one)), int(detail::ceil_div(ymin, subpixel_one)),
-                        int(detail::floor_div(xmax, subpixel_one)) + 1, int(detail::floor_div(ymax, subpixel_one)) + 1};
-    out.bounds = intersect(box, scissor);
+    const PixelBounds<std::int64_t> box = pixel_bounds(out.x[0], out.y[0], out.x[1], out.y[1], out.x[2], out.y[2]);
+    out.bounds = intersect({int(box.x0), int(box.y0), int(box.x1), int(box.y1)}, scissor);
     return SetupStatus::visible;
 }
 

@@ -147,13 +147,10 @@ inline TriRecord binned(const TriChunk& c, const std::uint32_t* indices, std::ui
     return {{i[0], ccw ? i[1] : i[2], ccw ? i[2] : i[1]}, flags};
 }
 
-// `pixels`: the pixel centres within [min, max] of the snapped vertices,
-// (min + 255) >> 8 to (max >> 8) + 1 (x >> 8 is floor(x / 256)).
+// The pixel box (pixel_bounds) of a triangle of packed vertices.
 inline PixelRect pixel_box(const PackedVertex& v0, const PackedVertex& v1, const PackedVertex& v2) noexcept {
-    const std::int32_t xmin = std::min(v0.x, std::min(v1.x, v2.x)), xmax = std::max(v0.x, std::max(v1.x, v2.x));
-    const std::int32_t ymin = std::min(v0.y, std::min(v1.y, v2.y)), ymax = std::max(v0.y, std::max(v1.y, v2.y));
-    return {(xmin + 255) >> subpixel_bits, (ymin + 255) >> subpixel_bits, (xmax >> subpixel_bits) + 1,
-            (ymax >> subpixel_bits) + 1};
+    const PixelBounds<std::int32_t> b = pixel_bounds(v0.x, v0.y, v1.x, v1.y, v2.x, v2.y);
+    return {b.x0, b.y0, b.x1, b.y1};
 }
 
 // Binning of a visible mesh triangle (its facing settled, ccw its winding,
@@ -406,12 +403,8 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
             degenerate += unsigned(std::popcount(plain & ~nonzero));
             culled += unsigned(std::popcount(nonzero & ~visible));
             rasterized += unsigned(std::popcount(visible));
-            if (visible != 0) {  // the pixel box of each (as pixel_box)
-                const I round_up = I::set1(std::int32_t(subpixel_one - 1)), one_px = I::set1(1);
-                const I x0 = (simd::min(xa, simd::min(xb, xc)) + round_up).shr<subpixel_bits>();
-                const I y0 = (simd::min(ya, simd::min(yb, yc)) + round_up).shr<subpixel_bits>();
-                const I x1 = simd::max(xa, simd::max(xb, xc)).shr<subpixel_bits>() + one_px;
-                const I y1 = simd::max(ya, simd::max(yb, yc)).shr<subpixel_bits>() + one_px;
+            if (visible != 0) {  // the pixel box of each
+                const auto [x0, y0, x1, y1] = pixel_bounds(xa, ya, xb, yb, xc, yc);
                 const std::uint32_t kept = visible & ~covers_no_pixel(xa, ya, xb, yb, xc, yc, x0, y0, x1 - x0, y1 - y0);
                 if (special == 0) {  // all in lanes
                     bin_mesh_lanes(c, scissor, x0, y0, x1, y1, pos, kept, t - c.begin, bands);

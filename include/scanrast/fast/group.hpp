@@ -57,7 +57,6 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
     using simd::F;
     using simd::I;
     using simd::M;
-    constexpr std::int32_t one = std::int32_t(subpixel_one);
     const auto* words = reinterpret_cast<const std::int32_t*>(vertices);  // PackedVertex: 6 words
     // The vertices, a triangle per lane.
     I x[3], y[3];
@@ -77,16 +76,14 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
     }
     // The lane's part of the box (4 x 4 pixels from the box's first pixel,
     // plus 4 to the right and / or up), clipped to this band.
-    const I round_up = I::set1(one - 1), px1 = I::set1(1), four = I::set1(4);
+    const I px1 = I::set1(1), four = I::set1(4);
     const I part = I::load(reinterpret_cast<const std::int32_t*>(group.part));
     const I part_x = (part & px1).shl<2>(), part_y = (part & I::set1(2)).shl<1>();
-    const I bx = (simd::min(x[0], simd::min(x[1], x[2])) + round_up).shr<subpixel_bits>() + part_x;
-    const I by = (simd::min(y[0], simd::min(y[1], y[2])) + round_up).shr<subpixel_bits>() + part_y;
+    const PixelBounds<I> box = pixel_bounds(x[0], y[0], x[1], y[1], x[2], y[2]);
+    const I bx = box.x0 + part_x, by = box.y0 + part_y;
     const I x0 = simd::max(bx, I::set1(bt.clip.x0)), y0 = simd::max(by, I::set1(bt.clip.y0));
-    const I x1 = simd::min(simd::min(simd::max(x[0], simd::max(x[1], x[2])).shr<subpixel_bits>() + px1, bx + four),
-                           I::set1(bt.clip.x1));
-    const I y1 = simd::min(simd::min(simd::max(y[0], simd::max(y[1], y[2])).shr<subpixel_bits>() + px1, by + four),
-                           I::set1(bt.clip.y1));
+    const I x1 = simd::min(simd::min(box.x1, bx + four), I::set1(bt.clip.x1));
+    const I y1 = simd::min(simd::min(box.y1, by + four), I::set1(bt.clip.y1));
     const I w = x1 - x0, h = y1 - y0;
     const M active = M::first(group.n) & (w >= px1) & (h >= px1);
     // The edge functions at the first pixel of each lane's part, and which

@@ -291,13 +291,10 @@ SCANRAST_LANE_INLINE bool rasterize_tiny(const PackedVertex& v0, const PackedVer
         using simd::I;
         const std::int32_t xmin = std::min(v0.x, std::min(v1.x, v2.x)), xmax = std::max(v0.x, std::max(v1.x, v2.x));
         const std::int32_t ymin = std::min(v0.y, std::min(v1.y, v2.y)), ymax = std::max(v0.y, std::max(v1.y, v2.y));
-        constexpr std::int32_t one = std::int32_t(subpixel_one);
         // Snapped coordinates within the guard band are below 2^24: no difference overflows.
         if (xmax - xmin > small_triangle_extent || ymax - ymin > small_triangle_extent) return false;
-        const int x0 = std::max((xmin + one - 1) >> subpixel_bits, bt.clip.x0);
-        const int y0 = std::max((ymin + one - 1) >> subpixel_bits, bt.clip.y0);
-        const int w = std::min((xmax >> subpixel_bits) + 1, bt.clip.x1) - x0;
-        const int h = std::min((ymax >> subpixel_bits) + 1, bt.clip.y1) - y0;
+        const int x0 = std::max(first_pixel(xmin), bt.clip.x0), y0 = std::max(first_pixel(ymin), bt.clip.y0);
+        const int w = std::min(end_pixel(xmax), bt.clip.x1) - x0, h = std::min(end_pixel(ymax), bt.clip.y1) - y0;
         if (w > 2 * tile_width || h > 2 * tile_height) return false;
         if (w <= 0 || h <= 0) return true;  // no pixel centre of this band
         // Edge function i, from vertex i + 1 to i + 2, at the first tile's
@@ -419,9 +416,8 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
     // Not std::minmax of a list: in a large translation unit GCC calls it out of line.
     const std::int64_t xmin = std::min(t.x[0], std::min(t.x[1], t.x[2])), xmax = std::max(t.x[0], std::max(t.x[1], t.x[2]));
     const std::int64_t ymin = std::min(t.y[0], std::min(t.y[1], t.y[2])), ymax = std::max(t.y[0], std::max(t.y[1], t.y[2]));
-    const PixelRect box = intersect({int(detail::ceil_div(xmin, subpixel_one)), int(detail::ceil_div(ymin, subpixel_one)),
-                                     int(detail::floor_div(xmax, subpixel_one)) + 1, int(detail::floor_div(ymax, subpixel_one)) + 1},
-                                    bt.clip);
+    const PixelRect box =
+        intersect({int(first_pixel(xmin)), int(first_pixel(ymin)), int(end_pixel(xmax)), int(end_pixel(ymax))}, bt.clip);
     if (box.empty()) return counts;
     if (xmax - xmin <= small_triangle_extent && ymax - ymin <= small_triangle_extent) {
         // Every edge value inside the box fits in int32: test pixels in lanes.
