@@ -167,6 +167,21 @@ inline Fan fan_pieces(const std::int64_t* x, const std::int64_t* y, int count) n
 // Window depth from NDC z: z_ndc 0.5 + 0.5, clamped to [0, 1].
 inline float window_depth(float z_ndc) noexcept { return std::clamp(z_ndc * 0.5f + 0.5f, 0.0f, 1.0f); }
 
+// The fill rule as a bias for the edge function of the directed edge with
+// direction (dx, dy): 0 if the edge owns the pixel centres on it, else -1,
+// so that a pixel is inside when E + bias >= 0. Top-left with y up: a left
+// edge (the interior, E > 0, towards +x: dE/dx = -dy > 0) or a bottom edge
+// (horizontal, the interior towards +y: dx > 0) owns them. For scalar
+// integers and int32 lanes.
+template <class T>
+constexpr T fill_rule_bias(T dx, T dy) noexcept {
+    using O = detail::IntOps<T>;
+    const T zero = O::splat(0), minus_one = O::splat(-1);
+    const auto left = O::ge(minus_one, dy);  // dy < 0
+    const auto bottom = O::both(O::both(O::ge(dy, zero), O::ge(zero, dy)), O::ge(dx, O::splat(1)));  // dy == 0 < dx
+    return O::select(O::either(left, bottom), zero, minus_one);
+}
+
 // The edge function of the directed edge from a to b, in fixed point:
 // E(p) = (b.x - a.x)(p.y - a.y) - (b.y - a.y)(p.x - a.x), positive on the
 // left of the edge (the interior of a counter-clockwise triangle).
@@ -187,10 +202,7 @@ inline EdgeFunction edge_function(std::int64_t ax, std::int64_t ay, std::int64_t
     e.a = -dy * subpixel_one;
     e.b = dx * subpixel_one;
     e.c = dy * ax - dx * ay;
-    // Left edge: the interior (E > 0) lies towards +x, i.e. dE/dx = -dy > 0.
-    // Bottom edge: horizontal with the interior towards +y, i.e. dx > 0.
-    const bool owns_ties = dy < 0 || (dy == 0 && dx > 0);
-    e.bias = owns_ties ? 0 : -1;
+    e.bias = fill_rule_bias(dx, dy);
     return e;
 }
 

@@ -159,15 +159,13 @@ struct LaneEdges {
 
 SCANRAST_LANE_INLINE LaneEdges lane_edges(const simd::I (&x)[3], const simd::I (&y)[3], simd::I ox, simd::I oy) {
     using simd::I;
-    using simd::M;
     const I zero = I::set1(0);
     LaneEdges e;
     for (int i = 0; i < 3; ++i) {
         const int a = (i + 1) % 3, b = (i + 2) % 3;
         const I dx = x[b] - x[a], dy = y[b] - y[a];
         e.at[i] = dx * (oy - y[a]) - dy * (ox - x[a]);
-        const M owns = ~(dy >= zero) | ((dy >= zero) & (zero >= dy) & ~(zero >= dx));
-        e.bias[i] = simd::as_int(simd::select(owns, simd::as_float(zero), simd::as_float(I::set1(-1))));
+        e.bias[i] = fill_rule_bias(dx, dy);
         e.step_x[i] = zero - dy.shl<subpixel_bits>();
         e.step_y[i] = dx.shl<subpixel_bits>();
     }
