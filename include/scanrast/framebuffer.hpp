@@ -22,6 +22,14 @@
 
 namespace scanrast {
 
+// The row flip: memory holds rows top first, so window row y of a buffer
+// `height` rows high is memory row height - 1 - y. For scalar integers and
+// int32 lanes.
+template <class T>
+constexpr T memory_row(T height, T y) noexcept {
+    return height - detail::IntOps<T>::splat(1) - y;
+}
+
 // The largest framebuffer width or height (as llvmpipe's largest surface).
 inline constexpr int max_framebuffer_size = 16384;
 
@@ -78,7 +86,7 @@ public:
     }
 
     // Memory row of window row y.
-    int row_of(int y) const noexcept { return height_ - 1 - y; }
+    int row_of(int y) const noexcept { return memory_row(height_, y); }
     std::size_t index(int x, int y) const noexcept {
         return std::size_t(row_of(y)) * std::size_t(width_) + std::size_t(x);
     }

@@ -33,7 +33,7 @@ inline void rasterize_folded(const FoldedPolygon& f, const FastDraw& d, const Ba
     Rgba8* colour = reinterpret_cast<Rgba8*>(bt.colour);
     const auto visit_with = [&](auto&& shade) {
         for_each_folded_pixel(f, bt.clip, [&](const TriangleSetup& t, int px, int py) {
-            const std::size_t at = std::size_t(bt.height - 1 - py) * std::size_t(bt.width) + std::size_t(px);
+            const std::size_t at = std::size_t(memory_row(bt.height, py)) * std::size_t(bt.width) + std::size_t(px);
             shade_pixel(t, d.raster, shade, px, py, bt.depth[at], colour[at], n);
         });
     };

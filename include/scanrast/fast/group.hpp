@@ -150,7 +150,7 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
         }
         const I rgba = rgba8_lanes(rf, gf, bf);
         // Pixel addresses (a framebuffer has at most 2^28 pixels).
-        const I at = (I::set1(bt.height - 1) - (of_i(y0) + ly)) * I::set1(bt.width) + of_i(x0) + lx;
+        const I at = memory_row(I::set1(bt.height), of_i(y0) + ly) * I::set1(bt.width) + of_i(x0) + lx;
         // Lanes with an earlier lane at the same pixel wait for it: rounds.
         const __m512i conflicts = _mm512_maskz_conflict_epi32(valid.m, at.v);
         for (auto remaining = valid.m; remaining != 0;) {

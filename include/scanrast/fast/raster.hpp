@@ -238,8 +238,8 @@ SCANRAST_LANE_INLINE void tiny_tile(const PackedVertex& v0, const PackedVertex& 
     const std::int64_t area = signed_area2<std::int64_t>(v0.x, v0.y, v1.x, v1.y, v2.x, v2.y);
     const F inv_area = F::set1(float(1.0 / double(area)));
     const F l1 = simd::to_float(e[1]) * inv_area, l2 = simd::to_float(e[2]) * inv_area;
-    const std::size_t at = std::size_t(bt.height - 1 - y) * std::size_t(bt.width) + std::size_t(x);
-    const std::ptrdiff_t up = -std::ptrdiff_t(bt.width);
+    const std::size_t at = std::size_t(memory_row(bt.height, y)) * std::size_t(bt.width) + std::size_t(x);
+    const std::ptrdiff_t up = -std::ptrdiff_t(bt.width);  // window row y + 1 is the memory row before
     const F z = simd::clamp01(plane_lanes(l1, l2, v0.z, v1.z, v2.z));
     counts.fragments += unsigned(std::popcount(cover.bits()));
     M pass = cover;
@@ -366,7 +366,7 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
         const double l1 = double(e[1](span.x0, py)) * inv_area, l2 = double(e[2](span.x0, py)) * inv_area;
         F at[5];
         for (int a = 0; a < 5; ++a) at[a] = F::set1(float(v[a][0] + l1 * (v[a][1] - v[a][0]) + l2 * (v[a][2] - v[a][0])));
-        const std::size_t row = std::size_t(bt.height - 1 - py) * std::size_t(bt.width);
+        const std::size_t row = std::size_t(memory_row(bt.height, py)) * std::size_t(bt.width);
         std::uint32_t* colour = bt.colour + row;
         float* depth = bt.depth + row;
         // The first vector starts at the pixel whose address is a multiple of the vector's size.
@@ -448,7 +448,7 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
                 // Undo the bias for the barycentrics: E = (E + bias) - bias.
                 const F l1 = simd::to_float(e1 - I::set1(std::int32_t(e[1].bias))) * inv_area;
                 const F l2 = simd::to_float(e2 - I::set1(std::int32_t(e[2].bias))) * inv_area;
-                shade_lanes<Func>(bt, planes, s, x, bt.height - 1 - py, cover, l1, l2, counts);
+                shade_lanes<Func>(bt, planes, s, x, memory_row(bt.height, py), cover, l1, l2, counts);
             }
         }
         return counts;
@@ -463,7 +463,7 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
     const F step1 = F::set1(float(double(e[1].a) * inv_area)), step2 = F::set1(float(double(e[2].a) * inv_area));
     for_each_span(span_setup(e, box), [&](const Span& span) {
         const int py = span.y;
-        const int row = bt.height - 1 - py;
+        const int row = memory_row(bt.height, py);
         const F l1_0 = F::set1(float(double(e[1](span.x0, py)) * inv_area));
         const F l2_0 = F::set1(float(double(e[2](span.x0, py)) * inv_area));
         for (int x = span.x0; x < span.x1; x += N) {

@@ -202,9 +202,9 @@ public:
             fast::ShadeCounts counts;
             const int y0 = int(b) * fast::band_rows, y1 = std::min(height, y0 + fast::band_rows);
             if (has_clear_) {
-                // Window rows [y0, y1) are memory rows [H - y1, H - y0).
-                const std::size_t from = std::size_t(height - y1) * std::size_t(width);
-                const std::size_t to = std::size_t(height - y0) * std::size_t(width);
+                // Window rows [y0, y1) are memory rows from that of y1 - 1 to that of y0.
+                const std::size_t from = std::size_t(memory_row(height, y1 - 1)) * std::size_t(width);
+                const std::size_t to = std::size_t(memory_row(height, y0) + 1) * std::size_t(width);
                 std::uint32_t depth_bits;
                 std::memcpy(&depth_bits, &clear_depth_, 4);
                 detail::fill_words(colour + from, clear_value, to - from);
