@@ -78,7 +78,7 @@ void draw_triangle(BasicFramebuffer<Colour>& fb, const TriangleContext& ctx, Cli
     if (crossing == 0) {
         const SetupStatus s = rasterize_piece({perspective_divide(a.position), &a}, {perspective_divide(b.position), &b},
                                               {perspective_divide(c.position), &c});
-        ++(s == SetupStatus::visible ? stats.rasterized : s == SetupStatus::culled ? stats.culled : stats.degenerate);
+        count_setup(stats, s);
         return;
     }
     ++stats.clipped;
@@ -101,18 +101,13 @@ void draw_triangle(BasicFramebuffer<Colour>& fb, const TriangleContext& ctx, Cli
             stats.fragments_shaded += n.fragments;
             stats.fragments_passed += n.passed;
         }
-        ++(s == SetupStatus::visible ? stats.rasterized : s == SetupStatus::culled ? stats.culled : stats.degenerate);
+        count_setup(stats, s);
         return;
     }
-    bool any_visible = false, any_culled = false;
-    for (int k = 1; k + 1 < poly.count; ++k) {  // the polygon as a fan
-        if (!(fan.keep & (1u << (k - 1)))) continue;
-        const auto at = [&](int i) { return sp.in[std::size_t((fan.apex + i) % poly.count)]; };
-        const SetupStatus s = rasterize_piece(at(0), at(k), at(k + 1));
-        any_visible |= s == SetupStatus::visible;
-        any_culled |= s == SetupStatus::culled;
-    }
-    ++(any_visible ? stats.rasterized : any_culled ? stats.culled : stats.degenerate);
+    const auto fan_piece = [&](int i0, int i1, int i2) {  // the polygon as a fan
+        return rasterize_piece(sp.in[std::size_t(i0)], sp.in[std::size_t(i1)], sp.in[std::size_t(i2)]);
+    };
+    count_setup(stats, draw_fan(fan, poly.count, fan_piece));
 }
 
 inline void validate_indices(std::span<const std::uint32_t> indices, std::size_t vertex_count) {

@@ -287,6 +287,23 @@ inline SnappedPolygon snap_polygon(const ClipPolygon& poly, const Viewport& view
     return s;
 }
 
+// Draws the fan of a clipped polygon of `count` vertices that is not folded:
+// piece(a, b, c) for each kept piece (apex, apex + k, apex + k + 1; vertex
+// indices into the polygon) returns that piece's SetupStatus. The polygon
+// is visible if any piece is, else culled if any piece is, else degenerate.
+template <class Piece>
+SetupStatus draw_fan(const Fan& fan, int count, Piece&& piece) {
+    bool any_visible = false, any_culled = false;
+    for (int k = 1; k + 1 < count; ++k) {
+        if (!(fan.keep & (1u << (k - 1)))) continue;
+        const auto at = [&](int i) { return (fan.apex + i) % count; };
+        const SetupStatus s = piece(at(0), at(k), at(k + 1));
+        any_visible |= s == SetupStatus::visible;
+        any_culled |= s == SetupStatus::culled;
+    }
+    return any_visible ? SetupStatus::visible : any_culled ? SetupStatus::culled : SetupStatus::degenerate;
+}
+
 // Sets up one triangle. `scissor` is the pixel rectangle that may be
 // written (the viewport within the framebuffer). NDC x and y must lie
 // within the guard band (clipping sees to that); values beyond it are

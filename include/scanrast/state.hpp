@@ -73,6 +73,11 @@ struct Stats {
     }
 };
 
+// Counts a triangle that reached setup (a clipped one by its polygon's status) as rasterized, culled or degenerate.
+inline void count_setup(Stats& stats, SetupStatus s) noexcept {
+    ++(s == SetupStatus::visible ? stats.rasterized : s == SetupStatus::culled ? stats.culled : stats.degenerate);
+}
+
 // The state of a draw of a lit mesh. Lights are given in world space (as
 // OpenGL takes them with the view matrix loaded) and moved to eye space once.
 struct Pipeline {

@@ -222,18 +222,14 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
             add_record(c, {{std::uint32_t(c.folds.size()), 0, 0}, record_folded}, f.bounds, bands);
             c.folds.push_back(f);
         }
-        ++(s == SetupStatus::visible ? c.stats.rasterized : s == SetupStatus::culled ? c.stats.culled : c.stats.degenerate);
+        count_setup(c.stats, s);
         return;
     }
-    bool any_visible = false, any_culled = false;
-    for (int k = 1; k + 1 < poly.count; ++k) {
-        if (!(fan.keep & (1u << (k - 1)))) continue;
-        const auto at = [&](int i) { return base + std::uint32_t((fan.apex + i) % poly.count); };
-        const SetupStatus s = bin_triangle(c, scissor, c.pool, at(0), at(k), at(k + 1), at(0), bands);
-        any_visible |= s == SetupStatus::visible;
-        any_culled |= s == SetupStatus::culled;
-    }
-    ++(any_visible ? c.stats.rasterized : any_culled ? c.stats.culled : c.stats.degenerate);
+    const auto bin_piece = [&](int i0, int i1, int i2) {
+        const std::uint32_t apex = base + std::uint32_t(i0);  // also the provoking vertex
+        return bin_triangle(c, scissor, c.pool, apex, base + std::uint32_t(i1), base + std::uint32_t(i2), apex, bands);
+    };
+    count_setup(c.stats, draw_fan(fan, poly.count, bin_piece));
 }
 
 // bin_mesh_triangle for the lanes set in `lanes`: triangles at + lane of
