@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,23 +27,33 @@ struct Mesh {
     std::size_t triangle_count() const noexcept { return indices.size() / 3; }
 };
 
-// Throws scanrast::error, naming what is wrong and where, for a mesh that
-// cannot be drawn: an index count that is not a multiple of 3, an index at
-// or past the vertex count (the first one, with its position in the index
-// list), normals or colours whose count differs from the positions'.
-// `need_normals`: lighting is on, so normals must be present.
-// The error for a bad index, as validate() reports it.
+// The errors for a bad index list: one message each, whichever path or
+// entry point (validate, draw_indexed, the fast path's binning) finds it.
+inline error index_count_error(std::size_t count) {
+    return error("mesh index count " + std::to_string(count) + " is not a multiple of 3");
+}
 inline error index_error(std::uint32_t index, std::size_t position, std::size_t vertex_count) {
     return error("mesh index " + std::to_string(index) + " at position " + std::to_string(position) +
                  " is out of range (vertex count " + std::to_string(vertex_count) + ")");
+}
+
+// Throws index_count_error or, for the first index at or past vertex_count,
+// index_error.
+inline void validate_indices(std::span<const std::uint32_t> indices, std::size_t vertex_count) {
+    if (indices.size() % 3 != 0) throw index_count_error(indices.size());
+    // The largest index first (a loop that vectorises); the position of a bad one only if there is one.
+    std::uint32_t largest = 0;
+    for (const std::uint32_t i : indices) largest = i > largest ? i : largest;
+    if (indices.empty() || largest < vertex_count) return;
+    for (std::size_t i = 0; i < indices.size(); ++i)
+        if (indices[i] >= vertex_count) throw index_error(indices[i], i, vertex_count);
 }
 
 // Everything validate() checks except the index values (which the fast
 // path checks while it reads them anyway).
 inline void validate_structure(const Mesh& mesh, bool need_normals = true) {
     const std::size_t n = mesh.positions.size();
-    if (mesh.indices.size() % 3 != 0)
-        throw error("mesh index count " + std::to_string(mesh.indices.size()) + " is not a multiple of 3");
+    if (mesh.indices.size() % 3 != 0) throw index_count_error(mesh.indices.size());
     if (n > 0xffffffffu) throw error("mesh has more than 2^32 - 1 vertices");
     if ((need_normals || !mesh.normals.empty()) && mesh.normals.size() != n)
         throw error("mesh has " + std::to_string(mesh.normals.size()) + " normals for " + std::to_string(n) +
@@ -52,15 +63,14 @@ inline void validate_structure(const Mesh& mesh, bool need_normals = true) {
                     " positions");
 }
 
+// Throws scanrast::error, naming what is wrong and where, for a mesh that
+// cannot be drawn: an index count that is not a multiple of 3, an index at
+// or past the vertex count (the first one, with its position in the index
+// list), normals or colours whose count differs from the positions'.
+// `need_normals`: lighting is on, so normals must be present.
 inline void validate(const Mesh& mesh, bool need_normals = true) {
     validate_structure(mesh, need_normals);
-    const std::size_t n = mesh.positions.size();
-    // The largest index first (a loop that vectorises); the position of a bad one only if there is one.
-    std::uint32_t largest = 0;
-    for (const std::uint32_t i : mesh.indices) largest = i > largest ? i : largest;
-    if (mesh.indices.empty() || largest < n) return;
-    for (std::size_t i = 0; i < mesh.indices.size(); ++i)
-        if (mesh.indices[i] >= n) throw index_error(mesh.indices[i], i, n);
+    validate_indices(mesh.indices, mesh.positions.size());
 }
 
 // The UV sphere of the benchmark scenes: vertex (i, j) for i = 0..stacks,

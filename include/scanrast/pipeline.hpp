@@ -31,7 +31,7 @@ namespace scanrast {
 template <class Colour, class Shader = InterpolatedColour>
 Stats draw_indexed(BasicFramebuffer<Colour>& fb, std::span<const ClipVertex> vertices,
                    std::span<const std::uint32_t> indices, const Options& options = {}, Shader shade = {}) {
-    detail::validate_indices(indices, vertices.size());
+    validate_indices(indices, vertices.size());
     const detail::TriangleContext ctx = detail::triangle_context(options, fb.width(), fb.height());
     return detail::draw_assembled(fb, ctx, vertices, indices, shade);
 }

@@ -110,15 +110,6 @@ void draw_triangle(BasicFramebuffer<Colour>& fb, const TriangleContext& ctx, Cli
     count_setup(stats, draw_fan(fan, poly.count, fan_piece));
 }
 
-inline void validate_indices(std::span<const std::uint32_t> indices, std::size_t vertex_count) {
-    if (indices.size() % 3 != 0)
-        throw error("index count " + std::to_string(indices.size()) + " is not a multiple of 3");
-    for (std::size_t i = 0; i < indices.size(); ++i)
-        if (indices[i] >= vertex_count)
-            throw error("index " + std::to_string(indices[i]) + " at position " + std::to_string(i) +
-                        " is out of range (vertex count " + std::to_string(vertex_count) + ")");
-}
-
 template <class Colour, class Shader>
 Stats draw_assembled(BasicFramebuffer<Colour>& fb, const TriangleContext& ctx, std::span<const ClipVertex> vertices,
                      std::span<const std::uint32_t> indices, Shader& shade) {

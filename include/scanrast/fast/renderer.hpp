@@ -75,7 +75,7 @@ public:
     // Queues a draw; checks it as draw() does (throws scanrast::error before
     // anything changes). `mesh` must stay alive until flush().
     void draw(const Mesh& mesh, const Pipeline& p) {
-        validate_structure(mesh, p.lighting);  // the index values are checked by flush()
+        validate_structure(mesh, p.lighting);  // the index values are checked by binning, with index_error
         validate(p);
         if (pending_clear_after_draws_) throw error("Renderer: clear() after draw() needs a flush() in between");
         if (draws_used_ == draws_.size()) draws_.push_back(std::make_unique<fast::FastDraw>());
