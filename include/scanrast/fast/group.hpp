@@ -109,21 +109,13 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
         _mm512_castps256_ps512(_mm512_cvtpd_ps(_mm512_div_pd(ones, _mm512_cvtepi32_pd(_mm512_castsi512_si256(area.v))))),
         _mm512_cvtpd_ps(_mm512_div_pd(ones, _mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(area.v, 1)))), 1)};
     const bool flat = s.shading == Shading::flat, perspective = s.interpolation == Interpolation::perspective;
-    F base[5], d1[5], d2[5];  // z, q, r, g, b (q and colour numerators times q when perspective)
-    const auto set = [&](int p, F a0, F a1, F a2) { base[p] = a0, d1[p] = a1 - a0, d2[p] = a2 - a0; };
-    set(0, z[0], z[1], z[2]);
+    const ColourPlanes<F> planes = colour_planes(z, q, r, g, b, perspective);
+    F flat_rgb[3];
     if (flat) {
         const I slot = I::load(reinterpret_cast<const std::int32_t*>(group.slot));
         const M second = (slot >= px1) & ~(slot >= I::set1(2)), third = slot >= I::set1(2);
         const auto pick = [&](const F (&v)[3]) { return simd::select(third, v[2], simd::select(second, v[1], v[0])); };
-        base[2] = pick(r), base[3] = pick(g), base[4] = pick(b);
-    } else if (perspective) {
-        set(1, q[0], q[1], q[2]);
-        set(2, r[0] * q[0], r[1] * q[1], r[2] * q[2]);
-        set(3, g[0] * q[0], g[1] * q[1], g[2] * q[2]);
-        set(4, b[0] * q[0], b[1] * q[1], b[2] * q[2]);
-    } else {
-        set(2, r[0], r[1], r[2]), set(3, g[0], g[1], g[2]), set(4, b[0], b[1], b[2]);
+        flat_rgb[0] = pick(r), flat_rgb[1] = pick(g), flat_rgb[2] = pick(b);
     }
     // The fragments, 16 at a time.
     std::uint64_t passed = 0;
@@ -137,16 +129,18 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
         const I e1 = of_i(edges.at[1]) + of_i(edges.step_x[1]) * lx + of_i(edges.step_y[1]) * ly;
         const I e2 = of_i(edges.at[2]) + of_i(edges.step_x[2]) * lx + of_i(edges.step_y[2]) * ly;
         const F ia = of_f(inv_area), l1 = simd::to_float(e1) * ia, l2 = simd::to_float(e2) * ia;
-        const auto plane = [&](int p) { return simd::fmadd(l2, of_f(d2[p]), simd::fmadd(l1, of_f(d1[p]), of_f(base[p]))); };
-        const F zf = simd::clamp01(plane(0));
+        const auto at_lanes = [&](const Plane<F>& p) {  // each fragment's triangle's plane
+            return plane_at({of_f(p.base), of_f(p.d1), of_f(p.d2)}, l1, l2);
+        };
+        const F zf = simd::clamp01(at_lanes(planes.z));
         F rf, gf, bf;
         if (flat) {
-            rf = of_f(base[2]), gf = of_f(base[3]), bf = of_f(base[4]);
+            rf = of_f(flat_rgb[0]), gf = of_f(flat_rgb[1]), bf = of_f(flat_rgb[2]);
         } else if (perspective) {
-            const F inv_q = simd::rcp(plane(1));
-            rf = plane(2) * inv_q, gf = plane(3) * inv_q, bf = plane(4) * inv_q;
+            const F inv_q = simd::rcp(at_lanes(planes.q));
+            rf = at_lanes(planes.r) * inv_q, gf = at_lanes(planes.g) * inv_q, bf = at_lanes(planes.b) * inv_q;
         } else {
-            rf = plane(2), gf = plane(3), bf = plane(4);
+            rf = at_lanes(planes.r), gf = at_lanes(planes.g), bf = at_lanes(planes.b);
         }
         const I rgba = rgba8_lanes(rf, gf, bf);
         // Pixel addresses (a framebuffer has at most 2^28 pixels).

@@ -63,15 +63,57 @@ inline simd::M depth_pass(simd::F incoming, simd::F stored) {
     else return incoming == incoming | (incoming != incoming);
 }
 
-// Per-triangle constants of the span loop: each attribute as a function of
-// the barycentrics l1, l2, a = a0 + l1 (a1 - a0) + l2 (a2 - a0), broadcast
-// to lanes: z, then q (1/w, or 1 for screen-linear interpolation), then the
-// numerators (value x q) of colour and, for per-pixel shading only, of the
-// eye-space position and normal. Only the planes a triangle uses are set.
+// An attribute as a plane over the barycentrics l1, l2 (of vertices 1 and
+// 2): a = a0 + l1 (a1 - a0) + l2 (a2 - a0). For float, double or float lanes.
+template <class T>
+struct Plane {
+    T base, d1, d2;
+};
+template <class T>
+constexpr Plane<T> plane_of(T a0, T a1, T a2) noexcept {
+    return {a0, a1 - a0, a2 - a0};
+}
+// The plane of a q: perspective-correct interpolation interpolates the
+// attribute over w (q = 1/w) and q, and divides.
+template <class T>
+constexpr Plane<T> numerator_plane(const T (&a)[3], const T (&q)[3]) noexcept {
+    return plane_of(a[0] * q[0], a[1] * q[1], a[2] * q[2]);
+}
+
+// The planes every fast rasterizer interpolates: window depth z, q, and the
+// colour's: numerator planes when `perspective` (a pixel's colour is then
+// its numerators over its q), else the colour's own planes (q unused).
+template <class T>
+struct ColourPlanes {
+    Plane<T> z, q, r, g, b;
+};
+template <class T>
+constexpr ColourPlanes<T> colour_planes(const T (&z)[3], const T (&q)[3], const T (&r)[3], const T (&g)[3],
+                                        const T (&b)[3], bool perspective) noexcept {
+    if (perspective)
+        return {plane_of(z[0], z[1], z[2]), plane_of(q[0], q[1], q[2]), numerator_plane(r, q), numerator_plane(g, q),
+                numerator_plane(b, q)};
+    return {plane_of(z[0], z[1], z[2]), plane_of(q[0], q[1], q[2]), plane_of(r[0], r[1], r[2]),
+            plane_of(g[0], g[1], g[2]), plane_of(b[0], b[1], b[2])};
+}
+
+// A plane at the barycentrics of lanes, and a triangle's plane in every lane.
+SCANRAST_LANE_INLINE simd::F plane_at(const Plane<simd::F>& p, simd::F l1, simd::F l2) {
+    return simd::fmadd(l2, p.d2, simd::fmadd(l1, p.d1, p.base));
+}
+SCANRAST_LANE_INLINE Plane<simd::F> broadcast(const Plane<float>& p) {
+    return {simd::F::set1(p.base), simd::F::set1(p.d1), simd::F::set1(p.d2)};
+}
+
+// Per-triangle constants of the span loop, broadcast to lanes: the planes
+// of z, q (1/w, or 1 for screen-linear interpolation) and colour, then, for
+// per-pixel shading only, the numerator planes of the eye-space position
+// and normal.
 inline constexpr int plane_count = 11;
 
 struct LanePlanes {
-    simd::F base[plane_count], d1[plane_count], d2[plane_count], flat[3];
+    Plane<simd::F> plane[plane_count];
+    simd::F flat[3];
     bool perspective, flat_shaded;
     const VertexUniforms* lit;  // per-pixel shading: the lights and material, else null
 
@@ -82,22 +124,15 @@ struct LanePlanes {
           lit(lighting) {
         float q[3];
         for (int i = 0; i < 3; ++i) q[i] = perspective ? t.inv_w[i] : 1.0f;
-        const auto set = [&](int a, float v0, float v1, float v2) {
-            base[a] = simd::F::set1(v0);
-            d1[a] = simd::F::set1(v1 - v0);
-            d2[a] = simd::F::set1(v2 - v0);
-        };
-        set(0, t.z[0], t.z[1], t.z[2]);
-        set(1, q[0], q[1], q[2]);
+        const ColourPlanes<float> c = colour_planes(t.z, q, t.r, t.g, t.b, perspective);
+        plane[0] = broadcast(c.z), plane[1] = broadcast(c.q);
         if (flat_shaded) {
-            for (int c = 0; c < 3; ++c) flat[c] = simd::F::set1(provoking[c]);
+            for (int k = 0; k < 3; ++k) flat[k] = simd::F::set1(provoking[k]);
         } else {
-            set(2, t.r[0] * q[0], t.r[1] * q[1], t.r[2] * q[2]);
-            set(3, t.g[0] * q[0], t.g[1] * q[1], t.g[2] * q[2]);
-            set(4, t.b[0] * q[0], t.b[1] * q[1], t.b[2] * q[2]);
+            plane[2] = broadcast(c.r), plane[3] = broadcast(c.g), plane[4] = broadcast(c.b);
         }
         if (lit)
-            for (int k = 0; k < 6; ++k) set(5 + k, t.eye[k][0] * q[0], t.eye[k][1] * q[1], t.eye[k][2] * q[2]);
+            for (int k = 0; k < 6; ++k) plane[5 + k] = broadcast(numerator_plane(t.eye[k], q));
     }
 };
 
@@ -116,7 +151,7 @@ SCANRAST_LANE_INLINE simd::I rgba8_lanes(simd::F r, simd::F g, simd::F b) {
 SCANRAST_LANE_INLINE simd::I colour_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
     using simd::F;
     using simd::I;
-    const auto attr = [&](int a) { return simd::fmadd(l2, p.d2[a], simd::fmadd(l1, p.d1[a], p.base[a])); };
+    const auto attr = [&](int a) { return plane_at(p.plane[a], l1, l2); };
     F r, g, b;
     if (p.lit) {
         // Per-pixel Phong: the eye-space position and normal interpolated
@@ -140,7 +175,7 @@ SCANRAST_LANE_INLINE simd::I colour_lanes(const LanePlanes& p, simd::F l1, simd:
 }
 
 SCANRAST_LANE_INLINE simd::F depth_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
-    return simd::clamp01(simd::fmadd(l2, p.d2[0], simd::fmadd(l1, p.d1[0], p.base[0])));
+    return simd::clamp01(plane_at(p.plane[0], l1, l2));
 }
 
 // A tiny triangle's box is covered by at most 2 x 2 vectors of
@@ -215,11 +250,6 @@ SCANRAST_LANE_INLINE void shade_lanes(const BandTarget& bt, const LanePlanes& p,
     colour_lanes(p, l1, l2).store(bt.colour + at, pass);
 }
 
-// a0 + l1 (a1 - a0) + l2 (a2 - a0): an attribute at barycentrics l1, l2.
-SCANRAST_LANE_INLINE simd::F plane_lanes(simd::F l1, simd::F l2, float a0, float a1, float a2) {
-    return simd::fmadd(l2, simd::F::set1(a2 - a0), simd::fmadd(l1, simd::F::set1(a1 - a0), simd::F::set1(a0)));
-}
-
 // One tile of rasterize_tiny: pixels x.. x + tile_width - 1 of rows y..
 // y + tile_height - 1 (w, h of them in the box), edge values e.
 template <DepthFunc Func>
@@ -240,7 +270,7 @@ SCANRAST_LANE_INLINE void tiny_tile(const PackedVertex& v0, const PackedVertex& 
     const F l1 = simd::to_float(e[1]) * inv_area, l2 = simd::to_float(e[2]) * inv_area;
     const std::size_t at = std::size_t(memory_row(bt.height, y)) * std::size_t(bt.width) + std::size_t(x);
     const std::ptrdiff_t up = -std::ptrdiff_t(bt.width);  // window row y + 1 is the memory row before
-    const F z = simd::clamp01(plane_lanes(l1, l2, v0.z, v1.z, v2.z));
+    const F z = simd::clamp01(plane_at(broadcast(plane_of(v0.z, v1.z, v2.z)), l1, l2));
     counts.fragments += unsigned(std::popcount(cover.bits()));
     M pass = cover;
     if (s.depth_test) {
@@ -253,18 +283,18 @@ SCANRAST_LANE_INLINE void tiny_tile(const PackedVertex& v0, const PackedVertex& 
     if (s.shading == Shading::flat) {
         r = F::set1(provoking[0]), g = F::set1(provoking[1]), b = F::set1(provoking[2]);
     } else {
-        float c0[3], c1[3], c2[3];
-        colour_of(v0, c0), colour_of(v1, c1), colour_of(v2, c2);
-        if (s.interpolation == Interpolation::perspective) {
-            const float q0 = v0.inv_w, q1 = v1.inv_w, q2 = v2.inv_w;
-            const F inv_q = simd::rcp(plane_lanes(l1, l2, q0, q1, q2));
-            r = plane_lanes(l1, l2, c0[0] * q0, c1[0] * q1, c2[0] * q2) * inv_q;
-            g = plane_lanes(l1, l2, c0[1] * q0, c1[1] * q1, c2[1] * q2) * inv_q;
-            b = plane_lanes(l1, l2, c0[2] * q0, c1[2] * q1, c2[2] * q2) * inv_q;
-        } else {
-            r = plane_lanes(l1, l2, c0[0], c1[0], c2[0]);
-            g = plane_lanes(l1, l2, c0[1], c1[1], c2[1]);
-            b = plane_lanes(l1, l2, c0[2], c1[2], c2[2]);
+        float c[3][3];
+        colour_of(v0, c[0]), colour_of(v1, c[1]), colour_of(v2, c[2]);
+        const float z3[3] = {v0.z, v1.z, v2.z}, q[3] = {v0.inv_w, v1.inv_w, v2.inv_w};
+        const float r3[3] = {c[0][0], c[1][0], c[2][0]}, g3[3] = {c[0][1], c[1][1], c[2][1]},
+                    b3[3] = {c[0][2], c[1][2], c[2][2]};
+        const bool perspective = s.interpolation == Interpolation::perspective;
+        const ColourPlanes<float> p = colour_planes(z3, q, r3, g3, b3, perspective);
+        r = plane_at(broadcast(p.r), l1, l2), g = plane_at(broadcast(p.g), l1, l2);
+        b = plane_at(broadcast(p.b), l1, l2);
+        if (perspective) {
+            const F inv_q = simd::rcp(plane_at(broadcast(p.q), l1, l2));
+            r = r * inv_q, g = g * inv_q, b = b * inv_q;
         }
     }
     rgba8_lanes(r, g, b).store_rows(bt.colour + at, up, pass);
@@ -346,17 +376,18 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
     constexpr int N = simd::width;
     const bool perspective = s.interpolation == Interpolation::perspective, flat = s.shading == Shading::flat;
     const bool divide = perspective && !flat, depth_test = s.depth_test, depth_write = s.depth_write;
-    // The planes z, q, 255 r q, 255 g q, 255 b q at the three vertices.
-    double v[5][3];
+    // The planes (colour_planes) of z, q and 255 times the colour, in double.
+    double vz[3], vq[3], vr[3], vg[3], vb[3];
     for (int i = 0; i < 3; ++i) {
-        const double q = perspective ? double(t.inv_w[i]) : 1.0;
-        v[0][i] = t.z[i], v[1][i] = q;
-        v[2][i] = 255.0 * double(t.r[i]) * q, v[3][i] = 255.0 * double(t.g[i]) * q, v[4][i] = 255.0 * double(t.b[i]) * q;
+        vz[i] = t.z[i], vq[i] = perspective ? double(t.inv_w[i]) : 1.0;
+        vr[i] = 255.0 * double(t.r[i]), vg[i] = 255.0 * double(t.g[i]), vb[i] = 255.0 * double(t.b[i]);
     }
+    const ColourPlanes<double> planes = colour_planes(vz, vq, vr, vg, vb, perspective);
+    const Plane<double> v[5] = {planes.z, planes.q, planes.r, planes.g, planes.b};
     const double inv_area = 1.0 / double(area);
     const double dl1 = double(e[1].a) * inv_area, dl2 = double(e[2].a) * inv_area;  // barycentrics per pixel in x
     F step[5];
-    for (int a = 0; a < 5; ++a) step[a] = F::set1(float((v[a][1] - v[a][0]) * dl1 + (v[a][2] - v[a][0]) * dl2));
+    for (int a = 0; a < 5; ++a) step[a] = F::set1(float(v[a].d1 * dl1 + v[a].d2 * dl2));
     const I flat_rgba = simd::pack_rgba8(simd::round_to_int(F::set1(provoking[0] * 255.0f)),
                                          simd::round_to_int(F::set1(provoking[1] * 255.0f)),
                                          simd::round_to_int(F::set1(provoking[2] * 255.0f)));
@@ -365,7 +396,7 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
         const int py = span.y;
         const double l1 = double(e[1](span.x0, py)) * inv_area, l2 = double(e[2](span.x0, py)) * inv_area;
         F at[5];
-        for (int a = 0; a < 5; ++a) at[a] = F::set1(float(v[a][0] + l1 * (v[a][1] - v[a][0]) + l2 * (v[a][2] - v[a][0])));
+        for (int a = 0; a < 5; ++a) at[a] = F::set1(float(v[a].base + l1 * v[a].d1 + l2 * v[a].d2));
         const std::size_t row = std::size_t(memory_row(bt.height, py)) * std::size_t(bt.width);
         std::uint32_t* colour = bt.colour + row;
         float* depth = bt.depth + row;
