@@ -73,8 +73,8 @@ template <class T>
 constexpr Plane<T> plane_of(T a0, T a1, T a2) noexcept {
     return {a0, a1 - a0, a2 - a0};
 }
-// The plane of a q: perspective-correct interpolation interpolates the
-// attribute over w (q = 1/w) and q, and divides.
+// The plane of a x q: perspective-correct interpolation interpolates each
+// attribute times q (q = 1/w) and q itself, and divides.
 template <class T>
 constexpr Plane<T> numerator_plane(const T (&a)[3], const T (&q)[3]) noexcept {
     return plane_of(a[0] * q[0], a[1] * q[1], a[2] * q[2]);
