@@ -300,6 +300,8 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
     const VertexArrays& va = d.vertices;
     const PackedVertex* vp = va.v.data();
     const std::uint32_t* idx = d.mesh->indices.data();
+    const CullMode cull = d.cull;  // in locals: the bins written below could alias the draw
+    const FrontFace front = d.front_face;
     const std::size_t vertex_count = d.mesh->positions.size();
     // Counted in locals: the records and bins written below could alias c.stats.
     std::uint64_t non_finite = 0, outside = 0, degenerate = 0, culled = 0, rasterized = 0;
@@ -335,7 +337,7 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
             ++degenerate;
             return true;
         }
-        if (!cull_keeps(d.cull, d.front_face, area > 0, area < 0)) {
+        if (!cull_keeps(cull, front, area > 0, area < 0)) {
             ++culled;
             return true;
         }
@@ -395,7 +397,7 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
             }
             const std::uint32_t lanes = N >= 32 ? ~0u : (1u << N) - 1u, plain = lanes & ~special;
             const std::uint32_t nonzero = (pos | neg) & plain;
-            std::uint32_t visible = cull_keeps(d.cull, d.front_face, pos, neg) & plain;
+            std::uint32_t visible = cull_keeps(cull, front, pos, neg) & plain;
             degenerate += unsigned(std::popcount(plain & ~nonzero));
             culled += unsigned(std::popcount(nonzero & ~visible));
             rasterized += unsigned(std::popcount(visible));

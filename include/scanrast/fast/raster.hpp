@@ -69,14 +69,16 @@ template <class T>
 struct Plane {
     T base, d1, d2;
 };
+// Inlined as the span loops' helpers are (SCANRAST_LANE_INLINE): a call
+// would return the planes through memory, per tile of a tiny triangle.
 template <class T>
-constexpr Plane<T> plane_of(T a0, T a1, T a2) noexcept {
+SCANRAST_LANE_INLINE constexpr Plane<T> plane_of(T a0, T a1, T a2) noexcept {
     return {a0, a1 - a0, a2 - a0};
 }
 // The plane of a x q: perspective-correct interpolation interpolates each
 // attribute times q (q = 1/w) and q itself, and divides.
 template <class T>
-constexpr Plane<T> numerator_plane(const T (&a)[3], const T (&q)[3]) noexcept {
+SCANRAST_LANE_INLINE constexpr Plane<T> numerator_plane(const T (&a)[3], const T (&q)[3]) noexcept {
     return plane_of(a[0] * q[0], a[1] * q[1], a[2] * q[2]);
 }
 
@@ -88,8 +90,9 @@ struct ColourPlanes {
     Plane<T> z, q, r, g, b;
 };
 template <class T>
-constexpr ColourPlanes<T> colour_planes(const T (&z)[3], const T (&q)[3], const T (&r)[3], const T (&g)[3],
-                                        const T (&b)[3], bool perspective) noexcept {
+SCANRAST_LANE_INLINE constexpr ColourPlanes<T> colour_planes(const T (&z)[3], const T (&q)[3], const T (&r)[3],
+                                                             const T (&g)[3], const T (&b)[3],
+                                                             bool perspective) noexcept {
     if (perspective)
         return {plane_of(z[0], z[1], z[2]), plane_of(q[0], q[1], q[2]), numerator_plane(r, q), numerator_plane(g, q),
                 numerator_plane(b, q)};
