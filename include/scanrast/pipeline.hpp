@@ -48,7 +48,7 @@ bool clip_input_on_fast_path(const Options& o) {
 template <class Colour, class Shader = InterpolatedColour>
 Stats draw_indexed(BasicFramebuffer<Colour>& fb, std::span<const ClipVertex> vertices,
                    std::span<const std::uint32_t> indices, const Options& options = {}, Shader shade = {}) {
-    detail::validate_indices(indices, vertices.size());
+    validate_indices(indices, vertices.size());
     if (detail::clip_input_on_fast_path<Colour, Shader>(options))
         if constexpr (std::is_same_v<Colour, Rgba8>) return fast::draw_clip(fb, vertices, indices, false, options);
     const detail::TriangleContext ctx = detail::triangle_context(options, fb.width(), fb.height());

@@ -53,6 +53,33 @@ inline void validate(const Viewport& v) {
 enum class CullMode { none, back, front };
 enum class FrontFace { ccw, cw };
 
+// Twice the signed area of the triangle (x0, y0), (x1, y1), (x2, y2): the
+// edge function of the edge from vertex 0 to vertex 1 at vertex 2, > 0 when
+// the triangle is counter-clockwise in window coordinates (y up). For any
+// type with + - * (64-bit integers, int32 or double lanes); exact for
+// snapped coordinates in 64 bits.
+template <class T>
+constexpr T signed_area2(T x0, T y0, T x1, T y1, T x2, T y2) noexcept {
+    return (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+}
+
+// Facing and culling from the winding (the sign of the snapped area):
+// `ccw` where it is > 0, `cw` where it is < 0, as bool for one triangle or
+// as bit masks for lanes of triangles. A triangle is front-facing when it
+// winds as FrontFace says; CullMode::back removes the others,
+// CullMode::front the front-facing ones. cull_keeps gives the triangles that
+// are kept (a zero area is neither ccw nor cw: never kept).
+template <class Mask>
+constexpr Mask front_facing(FrontFace front, Mask ccw, Mask cw) noexcept {
+    return front == FrontFace::ccw ? ccw : cw;
+}
+template <class Mask>
+constexpr Mask cull_keeps(CullMode cull, FrontFace front, Mask ccw, Mask cw) noexcept {
+    return cull == CullMode::back    ? front_facing(front, ccw, cw)
+           : cull == CullMode::front ? front_facing(front, cw, ccw)
+                                     : Mask(ccw | cw);
+}
+
 // A vertex after the perspective divide: NDC position and 1/w.
 struct NdcVertex {
     glm::vec3 ndc{0.0f};
@@ -128,7 +155,7 @@ inline Fan fan_pieces(const std::int64_t* x, const std::int64_t* y, int count) n
         int opposite = 0;
         for (int i = 1; i + 1 < count; ++i) {
             const int p = (apex + i) % count, q = (apex + i + 1) % count;
-            const std::int64_t area = (x[p] - x[apex]) * (y[q] - y[apex]) - (x[q] - x[apex]) * (y[p] - y[apex]);
+            const std::int64_t area = signed_area2(x[apex], y[apex], x[p], y[p], x[q], y[q]);
             if (area != 0 && (area > 0) == (total > 0)) f.keep |= 1u << (i - 1);
             opposite += area != 0 && (area > 0) != (total > 0);
         }
@@ -140,6 +167,21 @@ inline Fan fan_pieces(const std::int64_t* x, const std::int64_t* y, int count) n
 
 // Window depth from NDC z: z_ndc 0.5 + 0.5, clamped to [0, 1].
 inline float window_depth(float z_ndc) noexcept { return std::clamp(z_ndc * 0.5f + 0.5f, 0.0f, 1.0f); }
+
+// The fill rule as a bias for the edge function of the directed edge with
+// direction (dx, dy): 0 if the edge owns the pixel centres on it, else -1,
+// so that a pixel is inside when E + bias >= 0. Top-left with y up: a left
+// edge (the interior, E > 0, towards +x: dE/dx = -dy > 0) or a bottom edge
+// (horizontal, the interior towards +y: dx > 0) owns them. For scalar
+// integers and int32 lanes.
+template <class T>
+constexpr T fill_rule_bias(T dx, T dy) noexcept {
+    using O = detail::IntOps<T>;
+    const T zero = O::splat(0), minus_one = O::splat(-1);
+    const auto left = O::ge(minus_one, dy);  // dy < 0
+    const auto bottom = O::both(O::both(O::ge(dy, zero), O::ge(zero, dy)), O::ge(dx, O::splat(1)));  // dy == 0 < dx
+    return O::select(O::either(left, bottom), zero, minus_one);
+}
 
 // The edge function of the directed edge from a to b, in fixed point:
 // E(p) = (b.x - a.x)(p.y - a.y) - (b.y - a.y)(p.x - a.x), positive on the
@@ -161,10 +203,7 @@ inline EdgeFunction edge_function(std::int64_t ax, std::int64_t ay, std::int64_t
     e.a = -dy * subpixel_one;
     e.b = dx * subpixel_one;
     e.c = dy * ax - dx * ay;
-    // Left edge: the interior (E > 0) lies towards +x, i.e. dE/dx = -dy > 0.
-    // Bottom edge: horizontal with the interior towards +y, i.e. dx > 0.
-    const bool owns_ties = dy < 0 || (dy == 0 && dx > 0);
-    e.bias = owns_ties ? 0 : -1;
+    e.bias = fill_rule_bias(dx, dy);
     return e;
 }
 
@@ -176,6 +215,31 @@ struct PixelRect {
 
 inline PixelRect intersect(const PixelRect& a, const PixelRect& b) noexcept {
     return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+}
+
+// The pixel box of a snapped triangle: the pixels whose centres lie within
+// [min, max] of its vertices' coordinates (1/256 pixel, pixel centres at
+// multiples of 256), from (min + 255) >> 8 to (max >> 8) + 1 exclusive
+// (v >> 8 is floor(v / 256)). For scalar integers and int32 lanes.
+template <class T>
+constexpr T first_pixel(T min) noexcept {
+    using O = detail::IntOps<T>;
+    return O::template shr<subpixel_bits>(min + O::splat(std::int32_t(subpixel_one - 1)));
+}
+template <class T>
+constexpr T end_pixel(T max) noexcept {
+    using O = detail::IntOps<T>;
+    return O::template shr<subpixel_bits>(max) + O::splat(1);
+}
+template <class T>
+struct PixelBounds {
+    T x0, y0, x1, y1;  // [x0, x1) x [y0, y1)
+};
+template <class T>
+constexpr PixelBounds<T> pixel_bounds(T xa, T ya, T xb, T yb, T xc, T yc) noexcept {
+    using O = detail::IntOps<T>;
+    return {first_pixel(O::min(xa, O::min(xb, xc))), first_pixel(O::min(ya, O::min(yb, yc))),
+            end_pixel(O::max(xa, O::max(xb, xc))), end_pixel(O::max(ya, O::max(yb, yc)))};
 }
 
 // A triangle ready for the rasterizer: counter-clockwise in window
@@ -224,6 +288,23 @@ inline SnappedPolygon snap_polygon(const ClipPolygon& poly, const Viewport& view
     return s;
 }
 
+// Draws the fan of a clipped polygon of `count` vertices that is not folded:
+// piece(a, b, c) for each kept piece (apex, apex + k, apex + k + 1; vertex
+// indices into the polygon) returns that piece's SetupStatus. The polygon
+// is visible if any piece is, else culled if any piece is, else degenerate.
+template <class Piece>
+SetupStatus draw_fan(const Fan& fan, int count, Piece&& piece) {
+    bool any_visible = false, any_culled = false;
+    for (int k = 1; k + 1 < count; ++k) {
+        if (!(fan.keep & (1u << (k - 1)))) continue;
+        const auto at = [&](int i) { return (fan.apex + i) % count; };
+        const SetupStatus s = piece(at(0), at(k), at(k + 1));
+        any_visible |= s == SetupStatus::visible;
+        any_culled |= s == SetupStatus::culled;
+    }
+    return any_visible ? SetupStatus::visible : any_culled ? SetupStatus::culled : SetupStatus::degenerate;
+}
+
 // Sets up one triangle. `scissor` is the pixel rectangle that may be
 // written (the viewport within the framebuffer). NDC x and y must lie
 // within the guard band (clipping sees to that); values beyond it are
@@ -243,12 +324,11 @@ inline SetupStatus setup_triangle(const SetupInput& v0, const SetupInput& v1, co
         out.vertices[std::size_t(i)] = *in[i]->vertex;
     }
     // Twice the signed area; > 0 is counter-clockwise in window coordinates (y up).
-    std::int64_t area = (out.x[1] - out.x[0]) * (out.y[2] - out.y[0]) - (out.x[2] - out.x[0]) * (out.y[1] - out.y[0]);
+    std::int64_t area = signed_area2(out.x[0], out.y[0], out.x[1], out.y[1], out.x[2], out.y[2]);
     if (area == 0) return SetupStatus::degenerate;
     const bool ccw = area > 0;
-    out.front_facing = (front == FrontFace::ccw) == ccw;
-    if ((cull == CullMode::back && !out.front_facing) || (cull == CullMode::front && out.front_facing))
-        return SetupStatus::culled;
+    out.front_facing = front_facing(front, ccw, !ccw);
+    if (!cull_keeps(cull, front, ccw, !ccw)) return SetupStatus::culled;
     if (!ccw) {  // make it counter-clockwise, keeping each vertex's attributes
         std::swap(out.x[1], out.x[2]);
         std::swap(out.y[1], out.y[2]);
@@ -262,12 +342,8 @@ inline SetupStatus setup_triangle(const SetupInput& v0, const SetupInput& v1, co
         const std::size_t a = std::size_t((i + 1) % 3), b = std::size_t((i + 2) % 3);
         out.edges[std::size_t(i)] = edge_function(out.x[a], out.y[a], out.x[b], out.y[b]);
     }
-    // Pixel centres 256 px within [min x, max x] of the snapped vertices.
-    const auto [xmin, xmax] = std::minmax({out.x[0], out.x[1], out.x[2]});
-    const auto [ymin, ymax] = std::minmax({out.y[0], out.y[1], out.y[2]});
-    const PixelRect box{int(detail::ceil_div(xmin, subpixel_one)), int(detail::ceil_div(ymin, subpixel_one)),
-                        int(detail::floor_div(xmax, subpixel_one)) + 1, int(detail::floor_div(ymax, subpixel_one)) + 1};
-    out.bounds = intersect(box, scissor);
+    const PixelBounds<std::int64_t> box = pixel_bounds(out.x[0], out.y[0], out.x[1], out.y[1], out.x[2], out.y[2]);
+    out.bounds = intersect({int(box.x0), int(box.y0), int(box.x1), int(box.y1)}, scissor);
     return SetupStatus::visible;
 }
 

@@ -162,13 +162,10 @@ inline TriRecord binned(const TriChunk& c, const std::uint32_t* indices, std::ui
     return {{i[0], ccw ? i[1] : i[2], ccw ? i[2] : i[1]}, flags};
 }
 
-// `pixels`: the pixel centres within [min, max] of the snapped vertices,
-// (min + 255) >> 8 to (max >> 8) + 1 (x >> 8 is floor(x / 256)).
+// The pixel box (pixel_bounds) of a triangle of packed vertices.
 inline PixelRect pixel_box(const PackedVertex& v0, const PackedVertex& v1, const PackedVertex& v2) noexcept {
-    const std::int32_t xmin = std::min(v0.x, std::min(v1.x, v2.x)), xmax = std::max(v0.x, std::max(v1.x, v2.x));
-    const std::int32_t ymin = std::min(v0.y, std::min(v1.y, v2.y)), ymax = std::max(v0.y, std::max(v1.y, v2.y));
-    return {(xmin + 255) >> subpixel_bits, (ymin + 255) >> subpixel_bits, (xmax >> subpixel_bits) + 1,
-            (ymax >> subpixel_bits) + 1};
+    const PixelBounds<std::int32_t> b = pixel_bounds(v0.x, v0.y, v1.x, v1.y, v2.x, v2.y);
+    return {b.x0, b.y0, b.x1, b.y1};
 }
 
 // Binning of a visible mesh triangle (its facing settled, ccw its winding,
@@ -187,13 +184,10 @@ inline void bin_mesh_triangle(TriChunk& c, const PixelRect& scissor, const Pixel
 inline SetupStatus bin_triangle(TriChunk& c, const PixelRect& scissor, const VertexArrays& src, std::uint32_t i0,
                                 std::uint32_t i1, std::uint32_t i2, std::uint32_t provoking, int bands) {
     const PackedVertex &v0 = src.v[i0], &v1 = src.v[i1], &v2 = src.v[i2];
-    const std::int64_t x0 = v0.x, y0 = v0.y, x1 = v1.x, y1 = v1.y, x2 = v2.x, y2 = v2.y;
-    const std::int64_t area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+    const std::int64_t area = signed_area2<std::int64_t>(v0.x, v0.y, v1.x, v1.y, v2.x, v2.y);
     if (area == 0) return SetupStatus::degenerate;
     const bool ccw = area > 0;
-    const bool front = (c.draw->front_face == FrontFace::ccw) == ccw;
-    if ((c.draw->cull == CullMode::back && !front) || (c.draw->cull == CullMode::front && front))
-        return SetupStatus::culled;
+    if (!cull_keeps(c.draw->cull, c.draw->front_face, ccw, !ccw)) return SetupStatus::culled;
     const PixelRect box = intersect(pixel_box(v0, v1, v2), scissor);
     if (box.empty()) return SetupStatus::visible;
     const std::uint32_t v[3] = {i0, ccw ? i1 : i2, ccw ? i2 : i1};
@@ -244,18 +238,14 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
             add_record(c, {{std::uint32_t(c.folds.size()), 0, 0}, record_folded}, f.bounds, bands);
             c.folds.push_back(f);
         }
-        ++(s == SetupStatus::visible ? c.stats.rasterized : s == SetupStatus::culled ? c.stats.culled : c.stats.degenerate);
+        count_setup(c.stats, s);
         return;
     }
-    bool any_visible = false, any_culled = false;
-    for (int k = 1; k + 1 < poly.count; ++k) {
-        if (!(fan.keep & (1u << (k - 1)))) continue;
-        const auto at = [&](int offset) { return base + std::uint32_t((fan.apex + offset) % poly.count); };
-        const SetupStatus s = bin_triangle(c, scissor, c.pool, at(0), at(k), at(k + 1), at(0), bands);
-        any_visible |= s == SetupStatus::visible;
-        any_culled |= s == SetupStatus::culled;
-    }
-    ++(any_visible ? c.stats.rasterized : any_culled ? c.stats.culled : c.stats.degenerate);
+    const auto bin_piece = [&](int i0, int i1, int i2) {
+        const std::uint32_t apex = base + std::uint32_t(i0);  // also the provoking vertex
+        return bin_triangle(c, scissor, c.pool, apex, base + std::uint32_t(i1), base + std::uint32_t(i2), apex, bands);
+    };
+    count_setup(c.stats, draw_fan(fan, poly.count, bin_piece));
 }
 
 // bin_mesh_triangle for the lanes set in `lanes`: triangles at + lane of
@@ -312,7 +302,7 @@ inline std::uint32_t covers_no_pixel(simd::I xa, simd::I ya, simd::I xb, simd::I
     if (!small.any()) return 0;
     // Counter-clockwise: a clockwise triangle's second and third vertex
     // swapped, as its record has them.
-    const M cw = ~((xb - xa) * (yc - ya) - (xc - xa) * (yb - ya) >= zero);
+    const M cw = ~(signed_area2(xa, ya, xb, yb, xc, yc) >= zero);
     const auto pick = [](M m, I a, I b) { return simd::as_int(simd::select(m, simd::as_float(a), simd::as_float(b))); };
     const I x[3] = {xa, pick(cw, xc, xb), pick(cw, xb, xc)}, y[3] = {ya, pick(cw, yc, yb), pick(cw, yb, yc)};
     const I masks = tile_coverage(lane_edges(x, y, x0.shl<subpixel_bits>(), y0.shl<subpixel_bits>()), w, h, small);
@@ -326,10 +316,8 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
     const VertexArrays& va = d.vertices;
     const PackedVertex* vp = va.v.data();
     const std::uint32_t* idx = d.indices;
-    // The sign of the window-space area that culling removes (0: none):
-    // counter-clockwise (> 0) is the back when clockwise is the front.
-    const bool ccw_front = d.front_face == FrontFace::ccw;
-    const int cull_area_sign = d.cull == CullMode::none ? 0 : (d.cull == CullMode::back) == ccw_front ? -1 : 1;
+    const CullMode cull = d.cull;  // in locals: the bins written below could alias the draw
+    const FrontFace front = d.front_face;
     const std::size_t vertex_count = d.vertex_count;
     // Counted in locals: the records and bins written below could alias c.stats.
     std::uint64_t non_finite = 0, outside = 0, degenerate = 0, culled = 0, rasterized = 0;
@@ -360,13 +348,12 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
             }
         }
         // The facing test first, here: most triangles of a closed mesh stop at it.
-        const std::int64_t area = (std::int64_t(v1.x) - v0.x) * (std::int64_t(v2.y) - v0.y) -
-                                  (std::int64_t(v2.x) - v0.x) * (std::int64_t(v1.y) - v0.y);
+        const std::int64_t area = signed_area2<std::int64_t>(v0.x, v0.y, v1.x, v1.y, v2.x, v2.y);
         if (area == 0) {
             ++degenerate;
             return true;
         }
-        if (cull_area_sign != 0 && (area > 0 ? 1 : -1) == cull_area_sign) {
+        if (!cull_keeps(cull, front, area > 0, area < 0)) {
             ++culled;
             return true;
         }
@@ -412,31 +399,26 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
             const simd::M small = (dx1 >= neg_lim) & (lim >= dx1) & (dy1 >= neg_lim) & (lim >= dy1) &
                                   (dx2 >= neg_lim) & (lim >= dx2) & (dy2 >= neg_lim) & (lim >= dy2);
             if (small.all()) {
-                const I area = dx1 * dy2 - dx2 * dy1;
+                const I area = signed_area2(xa, ya, xb, yb, xc, yc);
                 pos = (area >= I::set1(1)).bits();
                 neg = (I::set1(-1) >= area).bits();
             } else {
                 for (int h = 0; h < N; h += DW) {
                     using simd::D;
-                    const D x0 = D::load_int(x[0] + h), y0 = D::load_int(y[0] + h);
-                    const D area = (D::load_int(x[1] + h) - x0) * (D::load_int(y[2] + h) - y0) -
-                                   (D::load_int(x[2] + h) - x0) * (D::load_int(y[1] + h) - y0);
+                    const D area = signed_area2(D::load_int(x[0] + h), D::load_int(y[0] + h), D::load_int(x[1] + h),
+                                                D::load_int(y[1] + h), D::load_int(x[2] + h), D::load_int(y[2] + h));
                     pos |= (area > D::set1(0.0)) << h;
                     neg |= (area < D::set1(0.0)) << h;
                 }
             }
             const std::uint32_t lanes = N >= 32 ? ~0u : (1u << N) - 1u, plain = lanes & ~special;
             const std::uint32_t nonzero = (pos | neg) & plain;
-            std::uint32_t visible = cull_area_sign == 0 ? nonzero : (cull_area_sign < 0 ? pos : neg) & plain;
+            std::uint32_t visible = cull_keeps(cull, front, pos, neg) & plain;
             degenerate += unsigned(std::popcount(plain & ~nonzero));
             culled += unsigned(std::popcount(nonzero & ~visible));
             rasterized += unsigned(std::popcount(visible));
-            if (visible != 0) {  // the pixel box of each (as pixel_box)
-                const I round_up = I::set1(std::int32_t(subpixel_one - 1)), one_px = I::set1(1);
-                const I x0 = (simd::min(xa, simd::min(xb, xc)) + round_up).shr<subpixel_bits>();
-                const I y0 = (simd::min(ya, simd::min(yb, yc)) + round_up).shr<subpixel_bits>();
-                const I x1 = simd::max(xa, simd::max(xb, xc)).shr<subpixel_bits>() + one_px;
-                const I y1 = simd::max(ya, simd::max(yb, yc)).shr<subpixel_bits>() + one_px;
+            if (visible != 0) {  // the pixel box of each
+                const auto [x0, y0, x1, y1] = pixel_bounds(xa, ya, xb, yb, xc, yc);
                 const std::uint32_t kept = visible & ~covers_no_pixel(xa, ya, xb, yb, xc, yc, x0, y0, x1 - x0, y1 - y0);
                 if (special == 0) {  // all in lanes
                     bin_mesh_lanes(c, scissor, x0, y0, x1, y1, pos, kept, t - c.begin, bands);

@@ -64,15 +64,60 @@ inline simd::M depth_pass(simd::F incoming, simd::F stored) {
     else return incoming == incoming | (incoming != incoming);
 }
 
-// Per-triangle constants of the span loop: each attribute as a function of
-// the barycentrics l1, l2, a = a0 + l1 (a1 - a0) + l2 (a2 - a0), broadcast
-// to lanes: z, then q (1/w, or 1 for screen-linear interpolation), then the
-// numerators (value x q) of colour and, for per-pixel shading only, of the
-// eye-space position and normal. Only the planes a triangle uses are set.
+// An attribute as a plane over the barycentrics l1, l2 (of vertices 1 and
+// 2): a = a0 + l1 (a1 - a0) + l2 (a2 - a0). For float, double or float lanes.
+template <class T>
+struct Plane {
+    T base, d1, d2;
+};
+// Inlined as the span loops' helpers are (SCANRAST_LANE_INLINE): a call
+// would return the planes through memory, per tile of a tiny triangle.
+template <class T>
+SCANRAST_LANE_INLINE constexpr Plane<T> plane_of(T a0, T a1, T a2) noexcept {
+    return {a0, a1 - a0, a2 - a0};
+}
+// The plane of a x q: perspective-correct interpolation interpolates each
+// attribute times q (q = 1/w) and q itself, and divides.
+template <class T>
+SCANRAST_LANE_INLINE constexpr Plane<T> numerator_plane(const T (&a)[3], const T (&q)[3]) noexcept {
+    return plane_of(a[0] * q[0], a[1] * q[1], a[2] * q[2]);
+}
+
+// The planes every fast rasterizer interpolates: window depth z, q, and the
+// colour's: numerator planes when `perspective` (a pixel's colour is then
+// its numerators over its q), else the colour's own planes (q unused).
+template <class T>
+struct ColourPlanes {
+    Plane<T> z, q, r, g, b;
+};
+template <class T>
+SCANRAST_LANE_INLINE constexpr ColourPlanes<T> colour_planes(const T (&z)[3], const T (&q)[3], const T (&r)[3],
+                                                             const T (&g)[3], const T (&b)[3],
+                                                             bool perspective) noexcept {
+    if (perspective)
+        return {plane_of(z[0], z[1], z[2]), plane_of(q[0], q[1], q[2]), numerator_plane(r, q), numerator_plane(g, q),
+                numerator_plane(b, q)};
+    return {plane_of(z[0], z[1], z[2]), plane_of(q[0], q[1], q[2]), plane_of(r[0], r[1], r[2]),
+            plane_of(g[0], g[1], g[2]), plane_of(b[0], b[1], b[2])};
+}
+
+// A plane at the barycentrics of lanes, and a triangle's plane in every lane.
+SCANRAST_LANE_INLINE simd::F plane_at(const Plane<simd::F>& p, simd::F l1, simd::F l2) {
+    return simd::fmadd(l2, p.d2, simd::fmadd(l1, p.d1, p.base));
+}
+SCANRAST_LANE_INLINE Plane<simd::F> broadcast(const Plane<float>& p) {
+    return {simd::F::set1(p.base), simd::F::set1(p.d1), simd::F::set1(p.d2)};
+}
+
+// Per-triangle constants of the span loop, broadcast to lanes: the planes
+// of z, q (1/w, or 1 for screen-linear interpolation) and colour, then, for
+// per-pixel shading only, the numerator planes of the eye-space position
+// and normal.
 inline constexpr int plane_count = 11;
 
 struct LanePlanes {
-    simd::F base[plane_count], d1[plane_count], d2[plane_count], flat[3];
+    Plane<simd::F> plane[plane_count];
+    simd::F flat[3];
     bool perspective, flat_shaded;
     const VertexUniforms* lit;  // per-pixel shading: the lights and material, else null
 
@@ -83,22 +128,15 @@ struct LanePlanes {
           lit(lighting) {
         float q[3];
         for (int i = 0; i < 3; ++i) q[i] = perspective ? t.inv_w[i] : 1.0f;
-        const auto set = [&](int a, float v0, float v1, float v2) {
-            base[a] = simd::F::set1(v0);
-            d1[a] = simd::F::set1(v1 - v0);
-            d2[a] = simd::F::set1(v2 - v0);
-        };
-        set(0, t.z[0], t.z[1], t.z[2]);
-        set(1, q[0], q[1], q[2]);
+        const ColourPlanes<float> c = colour_planes(t.z, q, t.r, t.g, t.b, perspective);
+        plane[0] = broadcast(c.z), plane[1] = broadcast(c.q);
         if (flat_shaded) {
-            for (int c = 0; c < 3; ++c) flat[c] = simd::F::set1(provoking[c]);
+            for (int k = 0; k < 3; ++k) flat[k] = simd::F::set1(provoking[k]);
         } else {
-            set(2, t.r[0] * q[0], t.r[1] * q[1], t.r[2] * q[2]);
-            set(3, t.g[0] * q[0], t.g[1] * q[1], t.g[2] * q[2]);
-            set(4, t.b[0] * q[0], t.b[1] * q[1], t.b[2] * q[2]);
+            plane[2] = broadcast(c.r), plane[3] = broadcast(c.g), plane[4] = broadcast(c.b);
         }
         if (lit)
-            for (int k = 0; k < 6; ++k) set(5 + k, t.eye[k][0] * q[0], t.eye[k][1] * q[1], t.eye[k][2] * q[2]);
+            for (int k = 0; k < 6; ++k) plane[5 + k] = broadcast(numerator_plane(t.eye[k], q));
     }
 };
 
@@ -117,7 +155,7 @@ SCANRAST_LANE_INLINE simd::I rgba8_lanes(simd::F r, simd::F g, simd::F b) {
 SCANRAST_LANE_INLINE simd::I colour_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
     using simd::F;
     using simd::I;
-    const auto attr = [&](int a) { return simd::fmadd(l2, p.d2[a], simd::fmadd(l1, p.d1[a], p.base[a])); };
+    const auto attr = [&](int a) { return plane_at(p.plane[a], l1, l2); };
     F r, g, b;
     if (p.lit) {
         // Per-pixel Phong: the eye-space position and normal interpolated
@@ -141,7 +179,7 @@ SCANRAST_LANE_INLINE simd::I colour_lanes(const LanePlanes& p, simd::F l1, simd:
 }
 
 SCANRAST_LANE_INLINE simd::F depth_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
-    return simd::clamp01(simd::fmadd(l2, p.d2[0], simd::fmadd(l1, p.d1[0], p.base[0])));
+    return simd::clamp01(plane_at(p.plane[0], l1, l2));
 }
 
 // A tiny triangle's box is covered by at most 2 x 2 vectors of
@@ -160,15 +198,13 @@ struct LaneEdges {
 
 SCANRAST_LANE_INLINE LaneEdges lane_edges(const simd::I (&x)[3], const simd::I (&y)[3], simd::I ox, simd::I oy) {
     using simd::I;
-    using simd::M;
     const I zero = I::set1(0);
     LaneEdges e;
     for (int i = 0; i < 3; ++i) {
         const int a = (i + 1) % 3, b = (i + 2) % 3;
         const I dx = x[b] - x[a], dy = y[b] - y[a];
         e.at[i] = dx * (oy - y[a]) - dy * (ox - x[a]);
-        const M owns = ~(dy >= zero) | ((dy >= zero) & (zero >= dy) & ~(zero >= dx));
-        e.bias[i] = simd::as_int(simd::select(owns, simd::as_float(zero), simd::as_float(I::set1(-1))));
+        e.bias[i] = fill_rule_bias(dx, dy);
         e.step_x[i] = zero - dy.shl<subpixel_bits>();
         e.step_y[i] = dx.shl<subpixel_bits>();
     }
@@ -218,11 +254,6 @@ SCANRAST_LANE_INLINE void shade_lanes(const BandTarget& bt, const LanePlanes& p,
     colour_lanes(p, l1, l2).store(bt.colour + at, pass);
 }
 
-// a0 + l1 (a1 - a0) + l2 (a2 - a0): an attribute at barycentrics l1, l2.
-SCANRAST_LANE_INLINE simd::F plane_lanes(simd::F l1, simd::F l2, float a0, float a1, float a2) {
-    return simd::fmadd(l2, simd::F::set1(a2 - a0), simd::fmadd(l1, simd::F::set1(a1 - a0), simd::F::set1(a0)));
-}
-
 // One tile of rasterize_tiny: pixels x.. x + tile_width - 1 of rows y..
 // y + tile_height - 1 (w, h of them in the box), edge values e.
 template <DepthFunc Func>
@@ -238,13 +269,12 @@ SCANRAST_LANE_INLINE void tiny_tile(const PackedVertex& v0, const PackedVertex& 
                     (e[1] >= threshold[1]) & (e[2] >= threshold[2]);
     if (!cover.any()) return;
     // The barycentrics and planes as LanePlanes and colour_lanes have them.
-    const std::int64_t area = (std::int64_t(v1.x) - v0.x) * (std::int64_t(v2.y) - v0.y) -
-                              (std::int64_t(v2.x) - v0.x) * (std::int64_t(v1.y) - v0.y);
+    const std::int64_t area = signed_area2<std::int64_t>(v0.x, v0.y, v1.x, v1.y, v2.x, v2.y);
     const F inv_area = F::set1(float(1.0 / double(area)));
     const F l1 = simd::to_float(e[1]) * inv_area, l2 = simd::to_float(e[2]) * inv_area;
-    const std::size_t at = std::size_t(bt.height - 1 - y) * std::size_t(bt.width) + std::size_t(x);
-    const std::ptrdiff_t up = -std::ptrdiff_t(bt.width);
-    const F z = simd::clamp01(plane_lanes(l1, l2, v0.z, v1.z, v2.z));
+    const std::size_t at = std::size_t(memory_row(bt.height, y)) * std::size_t(bt.width) + std::size_t(x);
+    const std::ptrdiff_t up = -std::ptrdiff_t(bt.width);  // window row y + 1 is the memory row before
+    const F z = simd::clamp01(plane_at(broadcast(plane_of(v0.z, v1.z, v2.z)), l1, l2));
     counts.fragments += unsigned(std::popcount(cover.bits()));
     M pass = cover;
     if (s.depth_test) {
@@ -257,18 +287,18 @@ SCANRAST_LANE_INLINE void tiny_tile(const PackedVertex& v0, const PackedVertex& 
     if (s.shading == Shading::flat) {
         r = F::set1(provoking[0]), g = F::set1(provoking[1]), b = F::set1(provoking[2]);
     } else {
-        float c0[3], c1[3], c2[3];
-        colour_of(v0, c0), colour_of(v1, c1), colour_of(v2, c2);
-        if (s.interpolation == Interpolation::perspective) {
-            const float q0 = v0.inv_w, q1 = v1.inv_w, q2 = v2.inv_w;
-            const F inv_q = simd::rcp(plane_lanes(l1, l2, q0, q1, q2));
-            r = plane_lanes(l1, l2, c0[0] * q0, c1[0] * q1, c2[0] * q2) * inv_q;
-            g = plane_lanes(l1, l2, c0[1] * q0, c1[1] * q1, c2[1] * q2) * inv_q;
-            b = plane_lanes(l1, l2, c0[2] * q0, c1[2] * q1, c2[2] * q2) * inv_q;
-        } else {
-            r = plane_lanes(l1, l2, c0[0], c1[0], c2[0]);
-            g = plane_lanes(l1, l2, c0[1], c1[1], c2[1]);
-            b = plane_lanes(l1, l2, c0[2], c1[2], c2[2]);
+        float c[3][3];
+        colour_of(v0, c[0]), colour_of(v1, c[1]), colour_of(v2, c[2]);
+        const float z3[3] = {v0.z, v1.z, v2.z}, q[3] = {v0.inv_w, v1.inv_w, v2.inv_w};
+        const float r3[3] = {c[0][0], c[1][0], c[2][0]}, g3[3] = {c[0][1], c[1][1], c[2][1]},
+                    b3[3] = {c[0][2], c[1][2], c[2][2]};
+        const bool perspective = s.interpolation == Interpolation::perspective;
+        const ColourPlanes<float> p = colour_planes(z3, q, r3, g3, b3, perspective);
+        r = plane_at(broadcast(p.r), l1, l2), g = plane_at(broadcast(p.g), l1, l2);
+        b = plane_at(broadcast(p.b), l1, l2);
+        if (perspective) {
+            const F inv_q = simd::rcp(plane_at(broadcast(p.q), l1, l2));
+            r = r * inv_q, g = g * inv_q, b = b * inv_q;
         }
     }
     rgba8_lanes(r, g, b).store_rows(bt.colour + at, up, pass);
@@ -293,13 +323,10 @@ SCANRAST_LANE_INLINE bool rasterize_tiny(const PackedVertex& v0, const PackedVer
         using simd::I;
         const std::int32_t xmin = std::min(v0.x, std::min(v1.x, v2.x)), xmax = std::max(v0.x, std::max(v1.x, v2.x));
         const std::int32_t ymin = std::min(v0.y, std::min(v1.y, v2.y)), ymax = std::max(v0.y, std::max(v1.y, v2.y));
-        constexpr std::int32_t one = std::int32_t(subpixel_one);
         // Snapped coordinates within the guard band are below 2^24: no difference overflows.
         if (xmax - xmin > small_triangle_extent || ymax - ymin > small_triangle_extent) return false;
-        const int x0 = std::max((xmin + one - 1) >> subpixel_bits, bt.clip.x0);
-        const int y0 = std::max((ymin + one - 1) >> subpixel_bits, bt.clip.y0);
-        const int w = std::min((xmax >> subpixel_bits) + 1, bt.clip.x1) - x0;
-        const int h = std::min((ymax >> subpixel_bits) + 1, bt.clip.y1) - y0;
+        const int x0 = std::max(first_pixel(xmin), bt.clip.x0), y0 = std::max(first_pixel(ymin), bt.clip.y0);
+        const int w = std::min(end_pixel(xmax), bt.clip.x1) - x0, h = std::min(end_pixel(ymax), bt.clip.y1) - y0;
         if (w > 2 * tile_width || h > 2 * tile_height) return false;
         if (w <= 0 || h <= 0) return true;  // no pixel centre of this band
         // Edge function i, from vertex i + 1 to i + 2, at the first tile's
@@ -353,17 +380,18 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
     constexpr int N = simd::width;
     const bool perspective = s.interpolation == Interpolation::perspective, flat = s.shading == Shading::flat;
     const bool divide = perspective && !flat, depth_test = s.depth_test, depth_write = s.depth_write;
-    // The planes z, q, 255 r q, 255 g q, 255 b q at the three vertices.
-    double v[5][3];
+    // The planes (colour_planes) of z, q and 255 times the colour, in double.
+    double vz[3], vq[3], vr[3], vg[3], vb[3];
     for (int i = 0; i < 3; ++i) {
-        const double q = perspective ? double(t.inv_w[i]) : 1.0;
-        v[0][i] = t.z[i], v[1][i] = q;
-        v[2][i] = 255.0 * double(t.r[i]) * q, v[3][i] = 255.0 * double(t.g[i]) * q, v[4][i] = 255.0 * double(t.b[i]) * q;
+        vz[i] = t.z[i], vq[i] = perspective ? double(t.inv_w[i]) : 1.0;
+        vr[i] = 255.0 * double(t.r[i]), vg[i] = 255.0 * double(t.g[i]), vb[i] = 255.0 * double(t.b[i]);
     }
+    const ColourPlanes<double> planes = colour_planes(vz, vq, vr, vg, vb, perspective);
+    const Plane<double> v[5] = {planes.z, planes.q, planes.r, planes.g, planes.b};
     const double inv_area = 1.0 / double(area);
     const double dl1 = double(e[1].a) * inv_area, dl2 = double(e[2].a) * inv_area;  // barycentrics per pixel in x
     F step[5];
-    for (int a = 0; a < 5; ++a) step[a] = F::set1(float((v[a][1] - v[a][0]) * dl1 + (v[a][2] - v[a][0]) * dl2));
+    for (int a = 0; a < 5; ++a) step[a] = F::set1(float(v[a].d1 * dl1 + v[a].d2 * dl2));
     const I flat_rgba = simd::pack_rgba8(simd::round_to_int(F::set1(provoking[0] * 255.0f)),
                                          simd::round_to_int(F::set1(provoking[1] * 255.0f)),
                                          simd::round_to_int(F::set1(provoking[2] * 255.0f)));
@@ -372,8 +400,8 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
         const int py = span.y;
         const double l1 = double(e[1](span.x0, py)) * inv_area, l2 = double(e[2](span.x0, py)) * inv_area;
         F at[5];
-        for (int a = 0; a < 5; ++a) at[a] = F::set1(float(v[a][0] + l1 * (v[a][1] - v[a][0]) + l2 * (v[a][2] - v[a][0])));
-        const std::size_t row = std::size_t(bt.height - 1 - py) * std::size_t(bt.width);
+        for (int a = 0; a < 5; ++a) at[a] = F::set1(float(v[a].base + l1 * v[a].d1 + l2 * v[a].d2));
+        const std::size_t row = std::size_t(memory_row(bt.height, py)) * std::size_t(bt.width);
         std::uint32_t* colour = bt.colour + row;
         float* depth = bt.depth + row;
         // The first vector starts at the pixel whose address is a multiple of the vector's size.
@@ -421,9 +449,8 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
     // Not std::minmax of a list: in a large translation unit GCC calls it out of line.
     const std::int64_t xmin = std::min(t.x[0], std::min(t.x[1], t.x[2])), xmax = std::max(t.x[0], std::max(t.x[1], t.x[2]));
     const std::int64_t ymin = std::min(t.y[0], std::min(t.y[1], t.y[2])), ymax = std::max(t.y[0], std::max(t.y[1], t.y[2]));
-    const PixelRect box = intersect({int(detail::ceil_div(xmin, subpixel_one)), int(detail::ceil_div(ymin, subpixel_one)),
-                                     int(detail::floor_div(xmax, subpixel_one)) + 1, int(detail::floor_div(ymax, subpixel_one)) + 1},
-                                    bt.clip);
+    const PixelRect box =
+        intersect({int(first_pixel(xmin)), int(first_pixel(ymin)), int(end_pixel(xmax)), int(end_pixel(ymax))}, bt.clip);
     if (box.empty()) return counts;
     if (xmax - xmin <= small_triangle_extent && ymax - ymin <= small_triangle_extent) {
         // Every edge value inside the box fits in int32: test pixels in lanes.
@@ -456,7 +483,7 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
                 // Undo the bias for the barycentrics: E = (E + bias) - bias.
                 const F l1 = simd::to_float(e1 - I::set1(std::int32_t(e[1].bias))) * inv_area;
                 const F l2 = simd::to_float(e2 - I::set1(std::int32_t(e[2].bias))) * inv_area;
-                shade_lanes<Func>(bt, planes, s, x, bt.height - 1 - py, cover, l1, l2, counts);
+                shade_lanes<Func>(bt, planes, s, x, memory_row(bt.height, py), cover, l1, l2, counts);
             }
         }
         return counts;
@@ -471,7 +498,7 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
     const F step1 = F::set1(float(double(e[1].a) * inv_area)), step2 = F::set1(float(double(e[2].a) * inv_area));
     for_each_span(span_setup(e, box), [&](const Span& span) {
         const int py = span.y;
-        const int row = bt.height - 1 - py;
+        const int row = memory_row(bt.height, py);
         const F l1_0 = F::set1(float(double(e[1](span.x0, py)) * inv_area));
         const F l2_0 = F::set1(float(double(e[2](span.x0, py)) * inv_area));
         for (int x = span.x0; x < span.x1; x += N) {

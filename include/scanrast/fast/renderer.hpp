@@ -93,7 +93,7 @@ public:
     // Queues a draw; checks it as draw() does (throws scanrast::error before
     // anything changes). `mesh` must stay alive until flush().
     void draw(const Mesh& mesh, const Pipeline& p) {
-        validate_structure(mesh, p.lighting);  // the index values are checked by flush()
+        validate_structure(mesh, p.lighting);  // the index values are checked by binning, with index_error
         validate(p);
         check_options(p.options);
         fast::FastDraw& d = next_draw();
@@ -217,9 +217,9 @@ public:
             const int y0 = int(b) * fast::band_rows, y1 = std::min(height, y0 + fast::band_rows);
             for (const Op& op : ops_) {
                 if (op.clear) {
-                    // Window rows [y0, y1) are memory rows [H - y1, H - y0).
-                    const std::size_t from = std::size_t(height - y1) * std::size_t(width);
-                    const std::size_t to = std::size_t(height - y0) * std::size_t(width);
+                    // Window rows [y0, y1) are memory rows from that of y1 - 1 to that of y0.
+                    const std::size_t from = std::size_t(memory_row(height, y1 - 1)) * std::size_t(width);
+                    const std::size_t to = std::size_t(memory_row(height, y0) + 1) * std::size_t(width);
                     std::uint32_t depth_bits;
                     std::memcpy(&depth_bits, &op.depth, 4);
                     detail::fill_words(colour + from, op.colour, to - from);
