@@ -78,7 +78,8 @@ void fill_by_triangle_size(benchmark::State& state) {
         benchmark::DoNotOptimize(r.flush(fb));
     }
     state.SetItemsProcessed(state.iterations() * std::int64_t(mesh.triangle_count()));
-    state.counters["pixels"] = benchmark::Counter(double(state.iterations()) * 1024.0 * 1024.0, benchmark::Counter::kIsRate);
+    state.counters["pixels"] =
+        benchmark::Counter(double(state.iterations()) * 1024.0 * 1024.0, benchmark::Counter::kIsRate);
 }
 BENCHMARK(fill_by_triangle_size)->RangeMultiplier(4)->Range(1, 4096)->ArgName("pixels_per_triangle");
 

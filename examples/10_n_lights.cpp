@@ -23,10 +23,8 @@ int main(int argc, char** argv) {
         const Camera camera;
         const Mesh sphere = lecture_sphere();
         const Pipeline base = lecture_pipeline(camera, fig.aspect());
-        const Material white{.ambient = glm::vec3(0.5f),
-                             .diffuse = glm::vec3(0.5f),
-                             .specular = glm::vec3(0.8f),
-                             .shininess = 50.0f};
+        const Material white{
+            .ambient = glm::vec3(0.5f), .diffuse = glm::vec3(0.5f), .specular = glm::vec3(0.8f), .shininess = 50.0f};
         std::vector<Light> ring;
         for (int k = 0; k < 8; ++k) {
             const double a = 2.0 * pi * k / 8.0;

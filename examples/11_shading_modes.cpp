@@ -20,9 +20,9 @@ using namespace gallery;
 namespace {
 
 struct Highlight {
-    glm::dvec2 at;   // the brightest red pixel's centre
-    double value;    // its red
-    double off;      // pixels from the mirror point
+    glm::dvec2 at;  // the brightest red pixel's centre
+    double value;   // its red
+    double off;     // pixels from the mirror point
 };
 
 Highlight highlight(const Figure& fig, int panel, glm::dvec2 mirror) {
@@ -62,9 +62,10 @@ int main(int argc, char** argv) {
             fig.label(i, name_of(modes[i]));
         }
         const Highlight gouraud = highlight(fig, 1, mirror), phong = highlight(fig, 2, mirror);
-        ex.say(format("uv sphere %d x %d; shininess 30, ks = %.1f; light at (1.2, 1.9, 4); the mirror point "
-                      "projects to (%.1f, %.1f)",
-                      stacks, 2 * stacks, double(ks), mirror.x, mirror.y));
+        ex.say(
+            format("uv sphere %d x %d; shininess 30, ks = %.1f; light at (1.2, 1.9, 4); the mirror point "
+                   "projects to (%.1f, %.1f)",
+                   stacks, 2 * stacks, double(ks), mirror.x, mirror.y));
 
         // Flat: one colour per triangle, the lighting at its last vertex. Which
         // triangle a pixel belongs to comes from drawing the same triangles

@@ -333,7 +333,8 @@ inline glm::dvec3 mirror_point(glm::dvec3 centre, double radius, const glm::vec4
     glm::dvec3 n = glm::normalize(eye - centre);
     for (int k = 0; k < 200; ++k) {
         const glm::dvec3 p = centre + radius * n;
-        const glm::dvec3 l = light.w == 0.0f ? glm::normalize(glm::dvec3(light)) : glm::normalize(glm::dvec3(light) - p);
+        const glm::dvec3 l =
+            light.w == 0.0f ? glm::normalize(glm::dvec3(light)) : glm::normalize(glm::dvec3(light) - p);
         n = glm::normalize(l + glm::normalize(eye - p));
     }
     return centre + radius * n;
@@ -359,9 +360,10 @@ inline TermsExpected lecture_terms(const Light& light, const Material& m, glm::d
     const glm::dvec3 l = to_light / d;
     const double ln = glm::dot(l, n);
     if (ln <= 0.0) return t;
-    double k = directional ? 1.0
-                           : 1.0 / (light.attenuation.constant + light.attenuation.linear * d +
-                                    light.attenuation.quadratic * d * d);
+    double k =
+        directional
+            ? 1.0
+            : 1.0 / (light.attenuation.constant + light.attenuation.linear * d + light.attenuation.quadratic * d * d);
     if (light.spot_cutoff != 180.0f && !directional) {
         const double c = glm::dot(-l, glm::normalize(glm::dvec3(light.spot_direction)));
         k *= c < std::cos(light.spot_cutoff * pi / 180.0) ? 0.0 : std::pow(std::max(c, 0.0), light.spot_exponent);
@@ -417,8 +419,7 @@ inline int count_pixels(const Figure& fig, int i, const std::function<bool(glm::
 }
 
 // printf into a std::string (for check messages and labels).
-template <class... Args>
-std::string format(const char* f, Args... args) {
+template <class... Args> std::string format(const char* f, Args... args) {
     const int n = std::snprintf(nullptr, 0, f, args...);
     std::string s(std::size_t(std::max(n, 0)), '\0');
     std::snprintf(s.data(), s.size() + 1, f, args...);
@@ -478,7 +479,8 @@ inline void draw_rectangle(Figure& fig, int panel, glm::dvec2 lo, glm::dvec2 hi,
 
 // Four ticks around a point, leaving the point itself uncovered: marks a
 // position without hiding the pixel there.
-inline void draw_crosshair(Figure& fig, int panel, glm::dvec2 at, glm::vec3 colour, double gap = 4.0, double arm = 6.0) {
+inline void draw_crosshair(Figure& fig, int panel, glm::dvec2 at, glm::vec3 colour, double gap = 4.0,
+                           double arm = 6.0) {
     for (glm::dvec2 d : {glm::dvec2(1, 0), glm::dvec2(-1, 0), glm::dvec2(0, 1), glm::dvec2(0, -1)})
         draw_polyline(fig, panel, {at + gap * d, at + (gap + arm) * d}, colour, 1.5);
 }
@@ -503,9 +505,7 @@ public:
     }
 
     // A straight line from a to b (data coordinates), `width` pixels wide.
-    void line(glm::dvec2 a, glm::dvec2 b, glm::vec3 colour, double width = 1.0) {
-        polyline({a, b}, colour, width);
-    }
+    void line(glm::dvec2 a, glm::dvec2 b, glm::vec3 colour, double width = 1.0) { polyline({a, b}, colour, width); }
 
     // Axes through (x0, y0) with ticks at the given data values, labelled.
     void axes(const std::vector<double>& xticks, const std::vector<double>& yticks, const char* xformat,

@@ -149,7 +149,8 @@ void make_sheet(const std::vector<Picture>& pictures, const fs::path& out) {
         const int x = margin + int(k % columns) * (tile_w + margin);
         const int y = title_h + int(k / columns) * (tile_h + caption_h + margin);
         paste_fitted(sheet, x, y, tile_w, tile_h, read_image_rgba8(pictures[k].path.string()));
-        const std::vector<std::string> lines = wrap(pictures[k].example + "  " + pictures[k].caption, tile_w, caption_size);
+        const std::vector<std::string> lines =
+            wrap(pictures[k].example + "  " + pictures[k].caption, tile_w, caption_size);
         for (std::size_t l = 0; l < lines.size() && l < 2; ++l)
             draw_text(sheet, x + tile_w / 2, y + tile_h + 15 + int(l) * 15, lines[l], caption_size, ink, Align::centre);
     }

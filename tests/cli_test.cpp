@@ -31,7 +31,8 @@ const fs::path work_dir = fs::temp_directory_path() / "scanrast_cli_test";
 Result run(const std::string& args) {
     fs::create_directories(work_dir);
     const fs::path err_file = work_dir / "stderr.txt";
-    const std::string cmd = std::string("\"") + SCANRAST_TOOL + "\" " + args + " >/dev/null 2>\"" + err_file.string() + "\"";
+    const std::string cmd =
+        std::string("\"") + SCANRAST_TOOL + "\" " + args + " >/dev/null 2>\"" + err_file.string() + "\"";
     const int status = std::system(cmd.c_str());
     Result r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -123,8 +124,11 @@ TEST_CASE("bad raw files: exit code 2 and a message with the line number") {
     const std::string tri = "-1 -1 0 1 1 0 0  1 -1 0 1 0 1 0  0 1 0 1 0 0 1\n";
     check_bad("raw " + write_file("short.txt", "4 4\n" + tri + "1 2 3\n").string() + " " + out,
               "short.txt:3: expected 21 numbers");
-    check_bad("raw " + write_file("word.txt", "# comment\n4 4\n-1 -1 0 1 1 0 0  1 -1 zero 1 0 1 0  0 1 0 1 0 0 1\n").string() + " " + out,
-              "word.txt:3: 'zero' is not a number");
+    check_bad(
+        "raw " +
+            write_file("word.txt", "# comment\n4 4\n-1 -1 0 1 1 0 0  1 -1 zero 1 0 1 0  0 1 0 1 0 0 1\n").string() +
+            " " + out,
+        "word.txt:3: 'zero' is not a number");
     check_bad("raw " + write_file("zero.txt", "0 4\n" + tri).string() + " " + out, "zero.txt:1: size must be");
     check_bad("raw " + write_file("empty.txt", "# nothing\n\n").string() + " " + out, "no size line");
 }
@@ -160,7 +164,8 @@ TEST_CASE("bad raw files: every malformed size or triangle line is refused with 
     const Case cases[] = {
         {"long.txt", "4 4\n" + tri + "1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22\n",
          "long.txt:3: expected 21 numbers (3 x 'x y z w r g b'), found 22"},
-        {"trailing.txt", "4 4\n\n# c\n" + tri.substr(0, tri.size() - 1) + " x\n", "trailing.txt:4: 'x' is not a number"},
+        {"trailing.txt", "4 4\n\n# c\n" + tri.substr(0, tri.size() - 1) + " x\n",
+         "trailing.txt:4: 'x' is not a number"},
         {"comma.txt", "4 4\n-1 -1 0 1 1 0 0  1 -1 0 1 0 1 0  0 1 0 1,5 0 0 1\n", "comma.txt:2: '1,5' is not a number"},
         {"fraction.txt", "4.5 4\n" + tri, "fraction.txt:1: size must be two integers in 1..16384"},
         {"huge.txt", "16385 4\n" + tri, "huge.txt:1: size must be"},
@@ -181,25 +186,25 @@ TEST_CASE("raw: every numeric bad-input row from the command line draws what the
     // is; the others draw what render_raw draws from the same file.
     const std::string good = "8 8\n-1 -1 0.5 1 1 0 0  3 -1 0.5 1 1 0 0  -1 3 0.5 1 1 0 0\n";
     const std::vector<std::string> nothing = {
-        "-1 -1 0 nan 0 1 0  1 -1 0 1 0 1 0  0 1 0 1 0 1 0",          // NaN in w
-        "nan -1 0 1 0 1 0  1 -1 0 1 0 1 0  0 1 0 1 0 1 0",           // NaN in x
-        "-1 -1 0 1 0 1 0  inf -1 0 1 0 1 0  0 1 0 1 0 1 0",          // Inf in x
-        "-1 -1 0 1 0 1 0  1 -1 0 -inf 0 1 0  0 1 0 1 0 1 0",         // -Inf in w
-        "-1 -1 0 1 0 1 0  1 -1 0 1e39 0 1 0  0 1 0 1 0 1 0",         // beyond float: infinity
-        "-1 -1 0 0 0 1 0  1 -1 0 0 0 1 0  0 1 0 0 0 1 0",            // every w = 0
-        "-1 -1 0 -1 0 1 0  1 -1 0 -1 0 1 0  0 1 0 -2 0 1 0",         // every w < 0
-        "-1 -1 0 -0 0 1 0  1 -1 0 -0 0 1 0  0 1 0 -0 0 1 0",         // every w = -0
-        "-0.5 -0.5 0 1 0 1 0  0 0 0 1 0 1 0  0.5 0.5 0 1 0 1 0",     // collinear
-        "0.3 0.3 0 1 0 1 0  0.3 0.3 0 1 0 1 0  -0.5 0.2 0 1 0 1 0",  // repeated vertex
-        "-1 -0.85 0 1 0 1 0  1 -0.8 0 1 0 1 0  0 -0.65 0 1 0 1 0",   // a sliver between rows of centres
-        "-1e38 -1e38 0 1 0 1 0  0 0 0 1 0 1 0  1e38 1e38 0 1 0 1 0", // collinear through 1e38
+        "-1 -1 0 nan 0 1 0  1 -1 0 1 0 1 0  0 1 0 1 0 1 0",            // NaN in w
+        "nan -1 0 1 0 1 0  1 -1 0 1 0 1 0  0 1 0 1 0 1 0",             // NaN in x
+        "-1 -1 0 1 0 1 0  inf -1 0 1 0 1 0  0 1 0 1 0 1 0",            // Inf in x
+        "-1 -1 0 1 0 1 0  1 -1 0 -inf 0 1 0  0 1 0 1 0 1 0",           // -Inf in w
+        "-1 -1 0 1 0 1 0  1 -1 0 1e39 0 1 0  0 1 0 1 0 1 0",           // beyond float: infinity
+        "-1 -1 0 0 0 1 0  1 -1 0 0 0 1 0  0 1 0 0 0 1 0",              // every w = 0
+        "-1 -1 0 -1 0 1 0  1 -1 0 -1 0 1 0  0 1 0 -2 0 1 0",           // every w < 0
+        "-1 -1 0 -0 0 1 0  1 -1 0 -0 0 1 0  0 1 0 -0 0 1 0",           // every w = -0
+        "-0.5 -0.5 0 1 0 1 0  0 0 0 1 0 1 0  0.5 0.5 0 1 0 1 0",       // collinear
+        "0.3 0.3 0 1 0 1 0  0.3 0.3 0 1 0 1 0  -0.5 0.2 0 1 0 1 0",    // repeated vertex
+        "-1 -0.85 0 1 0 1 0  1 -0.8 0 1 0 1 0  0 -0.65 0 1 0 1 0",     // a sliver between rows of centres
+        "-1e38 -1e38 0 1 0 1 0  0 0 0 1 0 1 0  1e38 1e38 0 1 0 1 0",   // collinear through 1e38
         "1 1 1 nan nan inf -inf  1 1 1 1 nan nan nan  1 1 1 1 1 1 1",  // NaN w and colours
     };
     const std::vector<std::string> drawn = {
-        "-0.5 -0.5 -0.1 1 0 1 0  0.5 -0.5 -0.1 1 0 1 0  0.3 0.4 0.05 -0.5 0 1 0",  // mixed-sign w
+        "-0.5 -0.5 -0.1 1 0 1 0  0.5 -0.5 -0.1 1 0 1 0  0.3 0.4 0.05 -0.5 0 1 0",     // mixed-sign w
         "-1e38 -1e38 -0.9 1 0 1 0  1e38 -1e38 -0.9 1 0 1 0  1e38 1e38 -0.9 1 0 1 0",  // 1e38: the half plane
-        "-1e5 -0.5 -0.9 1 0 0 1  1e5 -0.5 -0.9 1 0 0 1  0 1e5 -0.9 1 0 0 1",       // the guard band
-        "-1 -1 -0.9 1 nan inf -inf  1 -1 -0.9 1 nan nan nan  0 1 -0.9 1 -5 5 0.5",  // NaN and inf colours: clamped
+        "-1e5 -0.5 -0.9 1 0 0 1  1e5 -0.5 -0.9 1 0 0 1  0 1e5 -0.9 1 0 0 1",          // the guard band
+        "-1 -1 -0.9 1 nan inf -inf  1 -1 -0.9 1 nan nan nan  0 1 -0.9 1 -5 5 0.5",    // NaN and inf colours: clamped
     };
     const std::string good_png = (work_dir / "good.png").string();
     REQUIRE(run("raw " + write_file("good.txt", good).string() + " " + good_png).exit_code == 0);

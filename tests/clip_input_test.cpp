@@ -66,8 +66,8 @@ Stats check_list(const std::vector<ClipVertex>& v, Options o, int width = 67, in
         for (std::size_t k = 0; k < 3; ++k) idx[3 * t + k] = std::uint32_t(v.size() - 3 * (t + 1) + k);
     Framebuffer ref_indexed(width, height);
     ref_indexed.clear({0, 0, 0, 1}, 1.0f);
-    const Stats ris = scanrast::draw_indexed(ref_indexed, std::span<const ClipVertex>(v),
-                                             std::span<const std::uint32_t>(idx), o);
+    const Stats ris =
+        scanrast::draw_indexed(ref_indexed, std::span<const ClipVertex>(v), std::span<const std::uint32_t>(idx), o);
     for (const int threads : {1, 2, 3}) {
         CAPTURE(threads);
         Options f = o;
@@ -79,10 +79,9 @@ Stats check_list(const std::vector<ClipVertex>& v, Options o, int width = 67, in
         check_images(fast, ref);
         Framebuffer fast_indexed(width, height);
         fast_indexed.clear({0, 0, 0, 1}, 1.0f);
-        check_stats_equal(
-            scanrast::draw_indexed(fast_indexed, std::span<const ClipVertex>(v), std::span<const std::uint32_t>(idx),
-                                   f),
-            ris);
+        check_stats_equal(scanrast::draw_indexed(fast_indexed, std::span<const ClipVertex>(v),
+                                                 std::span<const std::uint32_t>(idx), f),
+                          ris);
         check_images(fast_indexed, ref_indexed);
     }
     return rs;
@@ -137,17 +136,26 @@ TEST_CASE("clip-space input: NaN, Inf, w <= 0, near and guard-band clipping as t
     const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
     const glm::vec3 r{1, 0, 0}, g{0, 1, 0}, b{0, 0, 1};
     std::vector<ClipVertex> v = {
-        vertex(nan, 0, 0, 1, r),         vertex(0.5f, 0, 0, 1, g),      vertex(0, 0.5f, 0, 1, b),   // NaN
-        vertex(-0.5f, 0, 0, 1, r),       vertex(0.5f, 0, 0, inf, g),    vertex(0, 0.5f, 0, 1, b),   // Inf w
-        vertex(-0.5f, 0, 0, 0, r),       vertex(0.5f, 0, 0, 0, g),      vertex(0, 0.5f, 0, 0, b),   // w = 0
-        vertex(-0.5f, 0, 0, -1, r),      vertex(0.5f, 0, 0, -1, g),     vertex(0, 0.5f, 0, -1, b),  // w < 0
-        vertex(-0.5f, -0.5f, 0, -0.0f, r), vertex(0.5f, -0.5f, 0, 1e-39f, g), vertex(0, 0.5f, 0, -1e-39f, b),
-        vertex(-0.8f, -0.8f, 0.5f, 1, r), vertex(0.8f, -0.5f, 0.5f, 1, g), vertex(0, 0.7f, -3.0f, 1, b),  // near
-        vertex(-0.8f, 0.8f, 0.5f, 1, r),  vertex(0.8f, 0.5f, 3.0f, 1, g),  vertex(0, -0.7f, 0.5f, 1, b),  // far
-        vertex(-0.5f, -0.5f, 0, 1, r),   vertex(0.5f, -0.2f, 0, -1, g), vertex(0, 0.5f, 0.2f, 1, b),  // mixed w
-        vertex(-1e30f, -1e30f, 0, 1, r), vertex(1e30f, -1e30f, 0, 1, g), vertex(0, 1e30f, 0, 1, b),  // guard band
-        vertex(-3e38f, -0.5f, 0, 1, r),  vertex(3e38f, -0.5f, 0, 1, g),   vertex(0, 3e38f, 0.5f, 1, b),
-        vertex(-0.5f, -0.5f, 0, 1, r),   vertex(-0.5f, -0.5f, 0, 1, g),   vertex(0.5f, 0.5f, 0, 1, b),  // degenerate
+        vertex(nan, 0, 0, 1, r),           vertex(0.5f, 0, 0, 1, g),
+        vertex(0, 0.5f, 0, 1, b),  // NaN
+        vertex(-0.5f, 0, 0, 1, r),         vertex(0.5f, 0, 0, inf, g),
+        vertex(0, 0.5f, 0, 1, b),  // Inf w
+        vertex(-0.5f, 0, 0, 0, r),         vertex(0.5f, 0, 0, 0, g),
+        vertex(0, 0.5f, 0, 0, b),  // w = 0
+        vertex(-0.5f, 0, 0, -1, r),        vertex(0.5f, 0, 0, -1, g),
+        vertex(0, 0.5f, 0, -1, b),  // w < 0
+        vertex(-0.5f, -0.5f, 0, -0.0f, r), vertex(0.5f, -0.5f, 0, 1e-39f, g),
+        vertex(0, 0.5f, 0, -1e-39f, b),    vertex(-0.8f, -0.8f, 0.5f, 1, r),
+        vertex(0.8f, -0.5f, 0.5f, 1, g),   vertex(0, 0.7f, -3.0f, 1, b),  // near
+        vertex(-0.8f, 0.8f, 0.5f, 1, r),   vertex(0.8f, 0.5f, 3.0f, 1, g),
+        vertex(0, -0.7f, 0.5f, 1, b),  // far
+        vertex(-0.5f, -0.5f, 0, 1, r),     vertex(0.5f, -0.2f, 0, -1, g),
+        vertex(0, 0.5f, 0.2f, 1, b),  // mixed w
+        vertex(-1e30f, -1e30f, 0, 1, r),   vertex(1e30f, -1e30f, 0, 1, g),
+        vertex(0, 1e30f, 0, 1, b),  // guard band
+        vertex(-3e38f, -0.5f, 0, 1, r),    vertex(3e38f, -0.5f, 0, 1, g),
+        vertex(0, 3e38f, 0.5f, 1, b),      vertex(-0.5f, -0.5f, 0, 1, r),
+        vertex(-0.5f, -0.5f, 0, 1, g),     vertex(0.5f, 0.5f, 0, 1, b),  // degenerate
     };
     for (const scanrast::CullMode cull : {scanrast::CullMode::none, scanrast::CullMode::back}) {
         for (const scanrast::Shading shading : {scanrast::Shading::gouraud, scanrast::Shading::flat}) {

@@ -67,9 +67,7 @@ std::string describe(std::span<const ClipVertex> vs) {
     return s;
 }
 
-double max_abs(const glm::dvec4& p) {
-    return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), std::abs(p.w)});
-}
+double max_abs(const glm::dvec4& p) { return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), std::abs(p.w)}); }
 
 // ---------------------------------------------------------------------------
 // The coverage oracle
@@ -91,9 +89,7 @@ struct Frame {
         return px >= std::max(0, viewport.x) && px < std::min(width, viewport.x + viewport.width) &&
                py >= std::max(0, viewport.y) && py < std::min(height, viewport.y + viewport.height);
     }
-    double value(const Linear& f, int px, int py) const {
-        return f.a * ndc_x(px + 0.5) + f.b * ndc_y(py + 0.5) + f.c;
-    }
+    double value(const Linear& f, int px, int py) const { return f.a * ndc_x(px + 0.5) + f.b * ndc_y(py + 0.5) + f.c; }
     // Distance in pixels from the centre of (px, py) to the line f = 0.
     double distance(const Linear& f, int px, int py) const {
         const double v = value(f, px, py);
@@ -185,9 +181,9 @@ struct Part {
 struct Coverage {
     std::vector<int> count;  // fragments per pixel, index py * width + px
     scanrast::Stats stats;
-    long long calls = 0;       // fragments shaded
-    int outside_scissor = 0;   // fragments outside the viewport or framebuffer
-    int bad_fragments = 0;     // NaN, infinity, or weights and colours that are not convex combinations
+    long long calls = 0;      // fragments shaded
+    int outside_scissor = 0;  // fragments outside the viewport or framebuffer
+    int bad_fragments = 0;    // NaN, infinity, or weights and colours that are not convex combinations
     int width = 0;
     int at(int px, int py) const { return count[std::size_t(py) * std::size_t(width) + std::size_t(px)]; }
 };
@@ -236,7 +232,9 @@ enum class Via { draw_triangles, draw_reference, draw_fast };
 constexpr Via all_vias[] = {Via::draw_triangles, Via::draw_reference, Via::draw_fast};
 
 std::string via_name(Via v) {
-    return v == Via::draw_triangles ? "draw_triangles" : v == Via::draw_reference ? "draw, reference path" : "draw, fast path";
+    return v == Via::draw_triangles   ? "draw_triangles"
+           : v == Via::draw_reference ? "draw, reference path"
+                                      : "draw, fast path";
 }
 
 // Draws a triangle list (no culling, no depth test) and counts the
@@ -375,8 +373,8 @@ Comparison check_coverage(const Frame& fr, const std::vector<ClipVertex>& tris, 
 }
 
 // One triangle against its own oracle.
-Comparison check_triangle(const Frame& fr, const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
-                          double margin, Via via = Via::draw_triangles) {
+Comparison check_triangle(const Frame& fr, const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, double margin,
+                          Via via = Via::draw_triangles) {
     const TriangleOracle t = triangle_oracle(a, b, c);
     REQUIRE(t.valid);
     return check_coverage(fr, {a, b, c}, {{t, 0u}}, margin, via);
@@ -392,8 +390,8 @@ double worst_violation(const ClipVolume& vol, const glm::dvec4& p, double size) 
     double worst = 0.0;
     for (const scanrast::ClipPlane& plane : vol.planes) {
         const double d = plane.distance(p);
-        const double n = std::abs(plane.normal.x) + std::abs(plane.normal.y) + std::abs(plane.normal.z) +
-                         std::abs(plane.normal.w);
+        const double n =
+            std::abs(plane.normal.x) + std::abs(plane.normal.y) + std::abs(plane.normal.z) + std::abs(plane.normal.w);
         if (d < 0.0) worst = std::max(worst, -d / (n * std::max(size, 1e-300)));
     }
     return worst;
@@ -444,8 +442,7 @@ struct PolygonCheck {
     double worst_violation = 0.0, worst_residual = 0.0, worst_outside = 0.0;
 };
 
-PolygonCheck check_polygon(const ClipVolume& vol, const ClipVertex (&in)[3], const ClipPolygon& poly,
-                           Tolerance tol) {
+PolygonCheck check_polygon(const ClipVolume& vol, const ClipVertex (&in)[3], const ClipPolygon& poly, Tolerance tol) {
     PolygonCheck r;
     r.count_ok = poly.count == 0 || (poly.count >= 3 && poly.count <= scanrast::max_clip_vertices);
     const glm::dvec4 a(in[0].position), b(in[1].position), c(in[2].position);
@@ -455,8 +452,8 @@ PolygonCheck check_polygon(const ClipVolume& vol, const ClipVertex (&in)[3], con
         const std::size_t i = std::size_t(k);
         const glm::dvec4 p = poly.positions[i];
         if (!(p.w >= scanrast::min_clip_w)) r.w_positive = false;
-        r.worst_violation = std::max(
-            r.worst_violation, worst_violation(vol, p, tol == Tolerance::vertex ? max_abs(p) : triangle_size));
+        r.worst_violation =
+            std::max(r.worst_violation, worst_violation(vol, p, tol == Tolerance::vertex ? max_abs(p) : triangle_size));
         const Affine w = affine_residual(a, b, c, p);
         if (w.valid) r.worst_residual = std::max(r.worst_residual, w.residual);
         const int s = poly.source[i];
@@ -485,8 +482,8 @@ PolygonCheck check_polygon(const ClipVolume& vol, const ClipVertex (&in)[3], con
 void check_polygon_ok(const ClipVolume& vol, const ClipVertex (&in)[3], const ClipPolygon& poly,
                       Tolerance tol = Tolerance::vertex) {
     const PolygonCheck r = check_polygon(vol, in, poly, tol);
-    INFO("count " << poly.count << ", worst violation " << r.worst_violation << ", worst residual "
-                  << r.worst_residual << ", worst outside the projection " << r.worst_outside);
+    INFO("count " << poly.count << ", worst violation " << r.worst_violation << ", worst residual " << r.worst_residual
+                  << ", worst outside the projection " << r.worst_outside);
     CHECK(r.count_ok);
     CHECK(r.w_positive);
     CHECK(r.inside);
@@ -756,7 +753,9 @@ TEST_CASE("clip_triangle: huge triangles clip to polygons inside their projectio
     }
 }
 
-TEST_CASE("exact_plane_intersection: the corner of two planes on triangles of mixed scale lies on both, inside the triangle") {
+TEST_CASE(
+    "exact_plane_intersection: the corner of two planes on triangles of mixed scale lies on both, inside the "
+    "triangle") {
     // Vertices of sizes 1e-20 .. 1e38 (w = 0 among them, points at
     // infinity), planes of the clip volume: where the corner exists, it is
     // on both planes to a rounding of its own size and is the combination
@@ -770,12 +769,14 @@ TEST_CASE("exact_plane_intersection: the corner of two planes on triangles of mi
         for (auto& v : t) {
             const double scale = std::pow(10.0, rng.uniform(-20, 38));
             v = glm::vec4(float(rng.uniform(-1, 1) * scale), float(rng.uniform(-1, 1) * scale),
-                          float(rng.uniform(-1, 1) * scale), rng.uniform(0, 1) < 0.2 ? 0.0f : float(rng.uniform(-0.2, 1) * scale));
+                          float(rng.uniform(-1, 1) * scale),
+                          rng.uniform(0, 1) < 0.2 ? 0.0f : float(rng.uniform(-0.2, 1) * scale));
         }
         const int k = int(rng.uniform(0, 7)), p = (k + 1 + int(rng.uniform(0, 6))) % 7;
         glm::dvec4 q;
         glm::dvec3 c;
-        if (!scanrast::detail::exact_plane_intersection(vol.planes[std::size_t(k)], vol.planes[std::size_t(p)], t, q, c))
+        if (!scanrast::detail::exact_plane_intersection(vol.planes[std::size_t(k)], vol.planes[std::size_t(p)], t, q,
+                                                        c))
             continue;
         ++found;
         INFO("seed " << seed << " case " << i << ", planes " << k << " and " << p);
@@ -790,8 +791,9 @@ TEST_CASE("exact_plane_intersection: the corner of two planes on triangles of mi
         // The combination in long double is good to its size where it does not cancel.
         for (int a = 0; a < 4; ++a) {
             const long double r = (long double)c.x * t[0][a] + (long double)c.y * t[1][a] + (long double)c.z * t[2][a];
-            const long double bound = 1e-15L * ((long double)c.x * std::abs(t[0][a]) + (long double)c.y * std::abs(t[1][a]) +
-                                                (long double)c.z * std::abs(t[2][a]));
+            const long double bound =
+                1e-15L * ((long double)c.x * std::abs(t[0][a]) + (long double)c.y * std::abs(t[1][a]) +
+                          (long double)c.z * std::abs(t[2][a]));
             CHECK(std::abs((long double)q[a] - r) <= 4 * bound + 1e-15L * size);
         }
     }
@@ -858,9 +860,9 @@ TEST_CASE("clip_triangle: a triangle crossing near, far and all four guard plane
 }
 
 TEST_CASE("outcode: one bit per plane outside") {
-    const std::uint32_t w_bit = 1u << 0, near_bit = 1u << 1, far_bit = 1u << 2, left_bit = 1u << 3,
-                        right_bit = 1u << 4, bottom_bit = 1u << 5, top_bit = 1u << 6, fl = 1u << 7, fr_ = 1u << 8,
-                        fb = 1u << 9, ft = 1u << 10;
+    const std::uint32_t w_bit = 1u << 0, near_bit = 1u << 1, far_bit = 1u << 2, left_bit = 1u << 3, right_bit = 1u << 4,
+                        bottom_bit = 1u << 5, top_bit = 1u << 6, fl = 1u << 7, fr_ = 1u << 8, fb = 1u << 9,
+                        ft = 1u << 10;
     CHECK(scanrast::clip_planes_mask == 0x7fu);
     for (const Frame f : {frame(64, 48), Frame{400, 300, {1000, -500, 300, 200}}}) {
         const Viewport& vp = f.viewport;
@@ -1031,7 +1033,8 @@ TEST_CASE("draw: random triangles with mixed-sign w match the coverage oracle") 
             ClipVertex v[3];
             for (ClipVertex& x : v) x = cv(rng.box({-2, -2, -2.5, -2}, {2, 2, 2.5, 2}));
             const Frame& fr = frames[i % 3];
-            INFO(via_name(via) << ", seed " << seed << " case " << i << ": " << describe(std::span<const ClipVertex>(v)));
+            INFO(via_name(via) << ", seed " << seed << " case " << i << ": "
+                               << describe(std::span<const ClipVertex>(v)));
             const TriangleOracle o = triangle_oracle(v[0], v[1], v[2]);
             if (!o.valid) {
                 ++invalid;
@@ -1058,13 +1061,18 @@ TEST_CASE("draw: huge coordinates match the coverage oracle") {
                 // Edges through the screen whose vertices are all far away.
                 {"half plane y < x", {cv(-m, -m, 0, 1), cv(m, -m, 0, 1), cv(m, m, 0, 1)}, true},
                 {"half plane y > 0.5 x", {cv(-m, -0.5 * m, 0.2, 1), cv(m, 0.5 * m, 0.2, 1), cv(-m, m, 0.2, 1)}, true},
-                {"wedge from an on-screen vertex", {cv(0.3, -0.2, 0, 1), cv(m, 0.7 * m, 0, 1), cv(-0.4 * m, m, 0, 1)},
+                {"wedge from an on-screen vertex",
+                 {cv(0.3, -0.2, 0, 1), cv(m, 0.7 * m, 0, 1), cv(-0.4 * m, m, 0, 1)},
                  true},
-                {"two on-screen vertices", {cv(0.3, -0.2, 0.1, 1), cv(-0.5, 0.4, 0.1, 1), cv(0.6 * m, -0.8 * m, 0.1, 1)},
+                {"two on-screen vertices",
+                 {cv(0.3, -0.2, 0.1, 1), cv(-0.5, 0.4, 0.1, 1), cv(0.6 * m, -0.8 * m, 0.1, 1)},
                  true},
                 // Large w.
-                {"large w", {cv(0.5 * m, 0.2 * m, 0, m), cv(-0.3, 0.4, 0.1, 1), cv(0.1 * m, -0.8 * m, 0.3 * m, m)}, true},
-                {"mixed-sign large w", {cv(0.5 * m, 0.2 * m, 0, m), cv(-0.3, 0.4, 0, 1), cv(0.1 * m, -0.8 * m, 0, -m)},
+                {"large w",
+                 {cv(0.5 * m, 0.2 * m, 0, m), cv(-0.3, 0.4, 0.1, 1), cv(0.1 * m, -0.8 * m, 0.3 * m, m)},
+                 true},
+                {"mixed-sign large w",
+                 {cv(0.5 * m, 0.2 * m, 0, m), cv(-0.3, 0.4, 0, 1), cv(0.1 * m, -0.8 * m, 0, -m)},
                  true},
                 {"mixed-sign w, huge x and y", {cv(m, m, 0, -m), cv(-0.5, -0.25, 0, 1), cv(0.3 * m, -m, 0, 1)}, true},
                 // Near and far planes through the screen.
@@ -1147,7 +1155,8 @@ TEST_CASE("draw: vertices on the guard band planes are drawn where they are") {
         for (const auto& cs : cases) {
             const auto& t = cs.second;
             INFO(via_name(via) << ": " << cs.first << ": " << describe(std::span<const ClipVertex>(t)));
-            for (const ClipVertex& v : t) CHECK((scanrast::outcode(vol, v.position) & scanrast::clip_planes_mask) == 0u);
+            for (const ClipVertex& v : t)
+                CHECK((scanrast::outcode(vol, v.position) & scanrast::clip_planes_mask) == 0u);
             const Comparison c = check_triangle(fr, t[0], t[1], t[2], 0.01, via);
             CHECK(c.expected_covered > 0);
         }

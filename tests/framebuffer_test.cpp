@@ -158,9 +158,9 @@ TEST_CASE("Framebuffer: every size from 1 to max_framebuffer_size; any other thr
         CHECK_NOTHROW(Framebuffer(w, h));
         CHECK_NOTHROW(scanrast::validate_size(w, h));
     }
-    for (const auto& [w, h] : {std::pair{0, 1}, std::pair{1, 0}, std::pair{-1, 5}, std::pair{max + 1, 1},
-                               std::pair{1, max + 1}, std::pair{std::numeric_limits<int>::min(), 1},
-                               std::pair{1, std::numeric_limits<int>::max()}}) {
+    for (const auto& [w, h] :
+         {std::pair{0, 1}, std::pair{1, 0}, std::pair{-1, 5}, std::pair{max + 1, 1}, std::pair{1, max + 1},
+          std::pair{std::numeric_limits<int>::min(), 1}, std::pair{1, std::numeric_limits<int>::max()}}) {
         const std::string size = std::to_string(w) + "x" + std::to_string(h);
         CAPTURE(size);
         CHECK_THROWS_WITH_AS(Framebuffer(w, h), doctest::Contains(("framebuffer size " + size).c_str()),

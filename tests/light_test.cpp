@@ -85,8 +85,10 @@ double exact_integral(const Setting& s) {
     REQUIRE(s.nx >= 0.0);
     REQUIRE(s.h > 0.0);
     double x1 = s.x1;
-    if (s.nx > 0.0) x1 = std::max(x1, -s.nz * s.h / s.nx);
-    else if (s.nz <= 0.0) return 0.0;
+    if (s.nx > 0.0)
+        x1 = std::max(x1, -s.nz * s.h / s.nx);
+    else if (s.nz <= 0.0)
+        return 0.0;
     if (x1 >= s.x2) return 0.0;
     const auto at = [&](double x, double y) {
         const double r = std::sqrt(x * x + y * y + s.h * s.h);
@@ -335,22 +337,54 @@ TEST_CASE("area_light: bad input throws scanrast::error naming the parameter") {
         {"samples_per_side", [] { return scanrast::area_light(sc, su, sv, INT_MIN, sw); }},
         {"samples_per_side", [] { return scanrast::area_light(sc, su, sv, scanrast::max_area_light_samples + 1, sw); }},
         {"samples_per_side", [] { return scanrast::area_light(sc, su, sv, INT_MAX, sw); }},
-        {"centre", [] { return scanrast::area_light({qnan, 0, 0}, su, sv, 2, sw); }},
-        {"centre", [] { return scanrast::area_light({0, 0, -infinity}, su, sv, 2, sw); }},
-        {"edge_u", [] { return scanrast::area_light(sc, {0, qnan, 0}, sv, 2, sw); }},
-        {"edge_v", [] { return scanrast::area_light(sc, su, {0, 0, infinity}, 2, sw); }},
-        {"colour", [] { return scanrast::area_light(sc, su, sv, 2, {1, qnan, 1}); }},
-        {"ambient", [] { return scanrast::area_light(sc, su, sv, 2, sw, {0, 0, infinity}); }},
+        {"centre",
+         [] {
+             return scanrast::area_light({qnan, 0, 0}, su, sv, 2, sw);
+         }},
+        {"centre",
+         [] {
+             return scanrast::area_light({0, 0, -infinity}, su, sv, 2, sw);
+         }},
+        {"edge_u",
+         [] {
+             return scanrast::area_light(sc, {0, qnan, 0}, sv, 2, sw);
+         }},
+        {"edge_v",
+         [] {
+             return scanrast::area_light(sc, su, {0, 0, infinity}, 2, sw);
+         }},
+        {"colour",
+         [] {
+             return scanrast::area_light(sc, su, sv, 2, {1, qnan, 1});
+         }},
+        {"ambient",
+         [] {
+             return scanrast::area_light(sc, su, sv, 2, sw, {0, 0, infinity});
+         }},
         {"edge_u and edge_v", [] { return scanrast::area_light(sc, glm::vec3(0.0f), sv, 2, sw); }},
         {"edge_u and edge_v", [] { return scanrast::area_light(sc, su, glm::vec3(0.0f), 2, sw); }},
         {"edge_u and edge_v", [] { return scanrast::area_light(sc, su, -0.5f * su, 2, sw); }},
-        {"k (attenuation)", [] { return scanrast::area_light(sc, su, sv, 2, sw, {}, {-1.0f, 0.0f, 0.0f}); }},
-        {"k (attenuation)", [] { return scanrast::area_light(sc, su, sv, 2, sw, {}, {0.0f, 0.0f, 0.0f}); }},
-        {"k (attenuation)", [] { return scanrast::area_light(sc, su, sv, 2, sw, {}, {1.0f, qnan, 0.0f}); }},
+        {"k (attenuation)",
+         [] {
+             return scanrast::area_light(sc, su, sv, 2, sw, {}, {-1.0f, 0.0f, 0.0f});
+         }},
+        {"k (attenuation)",
+         [] {
+             return scanrast::area_light(sc, su, sv, 2, sw, {}, {0.0f, 0.0f, 0.0f});
+         }},
+        {"k (attenuation)",
+         [] {
+             return scanrast::area_light(sc, su, sv, 2, sw, {}, {1.0f, qnan, 0.0f});
+         }},
         // Finite, but the corners are not.
         {"centre + edges/2",
-         [] { return scanrast::area_light({3e38f, 0, 0}, {1e38f, 0, 0}, {0, 1e38f, 0}, 16, sw); }},
-        {"centre + edges/2", [] { return scanrast::area_light({-3e38f, 0, 0}, {3e38f, 0, 0}, sv, 2, sw); }},
+         [] {
+             return scanrast::area_light({3e38f, 0, 0}, {1e38f, 0, 0}, {0, 1e38f, 0}, 16, sw);
+         }},
+        {"centre + edges/2",
+         [] {
+             return scanrast::area_light({-3e38f, 0, 0}, {3e38f, 0, 0}, sv, 2, sw);
+         }},
     }};
     for (const Bad& b : bad) {
         INFO("expected to name ", b.name);

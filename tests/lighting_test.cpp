@@ -83,15 +83,15 @@ Terms expected_terms(LightingModel model, const Light& light, const Material& m,
     const glm::dvec3 towards = directional ? lp : lp - p;
     const double dist = glm::length(towards);
     const glm::dvec3 l = towards / dist;
-    const double att =
-        directional ? 1.0
-                    : 1.0 / (double(light.attenuation.constant) + double(light.attenuation.linear) * dist +
-                             double(light.attenuation.quadratic) * dist * dist);
+    const double att = directional
+                           ? 1.0
+                           : 1.0 / (double(light.attenuation.constant) + double(light.attenuation.linear) * dist +
+                                    double(light.attenuation.quadratic) * dist * dist);
     double spot = 1.0;
     if (!directional && light.spot_cutoff != 180.0f) {
         const double c = glm::dot(-l, glm::normalize(d(light.spot_direction)));
-        spot = c >= std::cos(radians(light.spot_cutoff)) ? std::pow(std::max(c, 0.0), double(light.spot_exponent))
-                                                           : 0.0;
+        spot =
+            c >= std::cos(radians(light.spot_cutoff)) ? std::pow(std::max(c, 0.0), double(light.spot_exponent)) : 0.0;
     }
     const glm::dvec3 v = glm::normalize(-p);
     Terms t;
@@ -99,7 +99,7 @@ Terms expected_terms(LightingModel model, const Light& light, const Material& m,
     t.ambient = (model == LightingModel::opengl ? att * spot : 1.0) * d(m.ambient) * d(light.ambient);
     const double ln = glm::dot(l, n);
     if (ln > 0.0) {
-        const double base = model == LightingModel::phong ? glm::dot(v, 2.0 * ln * n - l)  // v.r
+        const double base = model == LightingModel::phong ? glm::dot(v, 2.0 * ln * n - l)        // v.r
                                                           : glm::dot(n, glm::normalize(l + v));  // n.h
         t.diffuse = att * spot * d(m.diffuse) * d(light.diffuse) * ln;
         t.specular =
@@ -213,7 +213,7 @@ TEST_CASE("Mirror direction r = 2 (l.n) n - l") {
                 const glm::dvec3 l = glm::normalize(l0), n = glm::normalize(n0);
                 const glm::dvec3 r = d(scanrast::mirror_direction(f(l), f(n)));
                 CHECK_NEAR(glm::length(r), 1.0, tol);
-                CHECK_NEAR(glm::dot(r, n), glm::dot(l, n), tol);       // angle of reflection = angle of incidence
+                CHECK_NEAR(glm::dot(r, n), glm::dot(l, n), tol);      // angle of reflection = angle of incidence
                 CHECK_NEAR(glm::dot(glm::cross(l, n), r), 0.0, tol);  // coplanar with l and n
             }
     }
@@ -553,8 +553,8 @@ TEST_CASE("Spot lights: (cos)^exponent inside the cutoff cone, 0 outside; cutoff
             CHECK(scanrast::spot_factor(plain, scanrast::light_direction(plain, p).l) == 1.0f);
             for (LightingModel model : models) {
                 INFO("model ", model_name(model));
-                CHECK_NEAR3(scanrast::light_terms(model, plain, m, p, n).diffuse,
-                            d(m.diffuse) * std::cos(radians(phi)), tol);
+                CHECK_NEAR3(scanrast::light_terms(model, plain, m, p, n).diffuse, d(m.diffuse) * std::cos(radians(phi)),
+                            tol);
             }
         }
         // Directly behind the axis too.
@@ -605,12 +605,12 @@ TEST_CASE("Directional lights: the direction points towards the light, no attenu
         const glm::vec3 n{0.0f, 0.0f, 1.0f};
         for (LightingModel model : models) {
             INFO("model ", model_name(model));
-            const glm::vec3 front = scanrast::light_terms(model, scanrast::directional_light({0, 0, 1}, glm::vec3(1)),
-                                                          m, {0, 0, -5}, n)
-                                        .diffuse;
-            const glm::vec3 back = scanrast::light_terms(model, scanrast::directional_light({0, 0, -1}, glm::vec3(1)),
-                                                         m, {0, 0, -5}, n)
-                                       .diffuse;
+            const glm::vec3 front =
+                scanrast::light_terms(model, scanrast::directional_light({0, 0, 1}, glm::vec3(1)), m, {0, 0, -5}, n)
+                    .diffuse;
+            const glm::vec3 back =
+                scanrast::light_terms(model, scanrast::directional_light({0, 0, -1}, glm::vec3(1)), m, {0, 0, -5}, n)
+                    .diffuse;
             CHECK_NEAR3(front, glm::dvec3(0.5), tol);
             CHECK(back == glm::vec3(0.0f));
             // The length of the direction does not matter.
@@ -685,9 +685,9 @@ TEST_CASE("RGB channels are separate: each term is a per-channel product") {
         for (LightingModel model : models) {
             INFO("model ", model_name(model));
             const LightTerms t = scanrast::light_terms(model, light, m, p, n);
-            CHECK_NEAR3(t.ambient, glm::dvec3(0.08, 0.2, 0.18), tol);     // (0.8 x 0.1, 0.4 x 0.5, 0.2 x 0.9)
-            CHECK_NEAR3(t.diffuse, glm::dvec3(0.27, 0.3, 0.18), tol);     // (0.3 x 0.9, 0.6 x 0.5, 0.9 x 0.2)
-            CHECK_NEAR3(t.specular, glm::dvec3(0.15, 0.15, 0.9), tol);    // (0.5 x 0.3, 0.25 x 0.6, 1 x 0.9)
+            CHECK_NEAR3(t.ambient, glm::dvec3(0.08, 0.2, 0.18), tol);   // (0.8 x 0.1, 0.4 x 0.5, 0.2 x 0.9)
+            CHECK_NEAR3(t.diffuse, glm::dvec3(0.27, 0.3, 0.18), tol);   // (0.3 x 0.9, 0.6 x 0.5, 0.9 x 0.2)
+            CHECK_NEAR3(t.specular, glm::dvec3(0.15, 0.15, 0.9), tol);  // (0.5 x 0.3, 0.25 x 0.6, 1 x 0.9)
             CHECK_NEAR3(t.sum(), glm::dvec3(0.5, 0.65, 1.26), tol);
         }
     }
@@ -709,9 +709,9 @@ TEST_CASE("Lights sum: two lights give the sum of each alone; any number of ligh
     const glm::vec3 global{0.1f, 0.1f, 0.1f};
 
     SUBCASE("two lights") {
-        std::vector<Light> both{scanrast::point_light({1.0f, 2.0f, 0.0f}, {0.5f, 0.4f, 0.3f}, {1.0f, 0.05f, 0.0f}),
-                                scanrast::spot_light({-1.0f, 1.0f, 0.0f}, {0.25f, -0.25f, -1.0f}, 45.0f, 2.0f,
-                                                     {0.3f, 0.4f, 0.5f})};
+        std::vector<Light> both{
+            scanrast::point_light({1.0f, 2.0f, 0.0f}, {0.5f, 0.4f, 0.3f}, {1.0f, 0.05f, 0.0f}),
+            scanrast::spot_light({-1.0f, 1.0f, 0.0f}, {0.25f, -0.25f, -1.0f}, 45.0f, 2.0f, {0.3f, 0.4f, 0.5f})};
         both[0].ambient = glm::vec3(0.1f);
         both[1].ambient = glm::vec3(0.2f);
         for (LightingModel model : models) {
@@ -1039,7 +1039,10 @@ TEST_CASE("validate(Light): non-finite fields, bad w, bad attenuation, bad spot 
         {"attenuation", [](Light& l) { l.attenuation.constant = -1.0f; }},
         {"attenuation", [](Light& l) { l.attenuation.linear = -0.1f; }},
         {"attenuation", [](Light& l) { l.attenuation.quadratic = -0.01f; }},
-        {"attenuation", [](Light& l) { l.attenuation = {0.0f, 0.0f, 0.0f}; }},
+        {"attenuation",
+         [](Light& l) {
+             l.attenuation = {0.0f, 0.0f, 0.0f};
+         }},
         {"attenuation", [](Light& l) { l.attenuation.linear = qnan; }},
         {"spot_direction", [](Light& l) { l.spot_direction.x = qnan; }},
         {"spot_direction", [](Light& l) { l.spot_direction = glm::vec3(0.0f); }},

@@ -9,8 +9,8 @@
 namespace {
 
 bool same(const scanrast::Material& a, const scanrast::Material& b) {
-    return a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular &&
-           a.emission == b.emission && a.shininess == b.shininess;
+    return a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular && a.emission == b.emission &&
+           a.shininess == b.shininess;
 }
 
 }  // namespace

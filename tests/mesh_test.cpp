@@ -36,8 +36,8 @@ TEST_CASE("validate_structure: index count, normal and colour counts; not the in
     CHECK(error_message([&] { scanrast::validate_structure(Mesh{}); }).empty());  // empty is drawable
 
     m.indices.push_back(1);
-    CHECK(contains(error_message([&] { scanrast::validate_structure(m); }),
-                   "mesh index count 7 is not a multiple of 3"));
+    CHECK(
+        contains(error_message([&] { scanrast::validate_structure(m); }), "mesh index count 7 is not a multiple of 3"));
     m = unit_quad();
     m.normals.pop_back();
     CHECK(contains(error_message([&] { scanrast::validate_structure(m); }), "mesh has 3 normals for 4 positions"));

@@ -130,7 +130,9 @@ const std::vector<std::uint32_t> quad_indices = {0, 1, 2, 0, 2, 3};
 enum class Via { draw_triangles, draw_reference, draw_fast };
 constexpr Via vias[] = {Via::draw_triangles, Via::draw_reference, Via::draw_fast};
 std::string via_name(Via v) {
-    return v == Via::draw_triangles ? "draw_triangles" : v == Via::draw_reference ? "draw, reference path" : "draw, fast path";
+    return v == Via::draw_triangles   ? "draw_triangles"
+           : v == Via::draw_reference ? "draw, reference path"
+                                      : "draw, fast path";
 }
 
 Stats draw_list(Framebuffer& fb, const std::vector<ClipVertex>& tris, const Options& o, Via via) {
@@ -242,9 +244,9 @@ TEST_CASE("bad input: framebuffer and viewport sizes") {
     struct Size {
         int w, h;
     };
-    for (const Size s : {Size{0, 10}, Size{10, 0}, Size{0, 0}, Size{-1, 10}, Size{10, -7},
-                         Size{std::numeric_limits<int>::min(), 1}, Size{max + 1, 1}, Size{1, max + 1},
-                         Size{std::numeric_limits<int>::max(), 1}}) {
+    for (const Size s :
+         {Size{0, 10}, Size{10, 0}, Size{0, 0}, Size{-1, 10}, Size{10, -7}, Size{std::numeric_limits<int>::min(), 1},
+          Size{max + 1, 1}, Size{1, max + 1}, Size{std::numeric_limits<int>::max(), 1}}) {
         const std::string size = std::to_string(s.w) + "x" + std::to_string(s.h);
         CAPTURE(size);
         CHECK_THROWS_AS(Framebuffer(s.w, s.h), scanrast::error);
@@ -271,7 +273,8 @@ TEST_CASE("bad input: framebuffer and viewport sizes") {
             p.options.viewport = vp;
             expect_error(fb, [&] { scanrast::draw(fb, screen_quad(), p); }, {size});
         }
-        expect_error(fb, [&] { scanrast::draw_indexed(fb, std::span<const ClipVertex>(v), std::span(quad_indices), o); },
+        expect_error(fb,
+                     [&] { scanrast::draw_indexed(fb, std::span<const ClipVertex>(v), std::span(quad_indices), o); },
                      {size});
         expect_error(fb, [&] { scanrast::draw_triangles(fb, std::span<const ClipVertex>(list), o); }, {size});
     }
@@ -626,8 +629,8 @@ bool finite(const glm::vec4& p) {
 }
 
 bool same_stats(const Stats& a, const Stats& b) {
-    return a.triangles_in == b.triangles_in && a.dropped_non_finite == b.dropped_non_finite &&
-           a.outside == b.outside && a.clipped == b.clipped && a.culled == b.culled && a.degenerate == b.degenerate &&
+    return a.triangles_in == b.triangles_in && a.dropped_non_finite == b.dropped_non_finite && a.outside == b.outside &&
+           a.clipped == b.clipped && a.culled == b.culled && a.degenerate == b.degenerate &&
            a.rasterized == b.rasterized && a.fragments_shaded == b.fragments_shaded &&
            a.fragments_passed == b.fragments_passed;
 }
@@ -869,8 +872,9 @@ TEST_CASE("stats: a full-viewport quad") {
     Options off;
     off.depth_test = false;
     Framebuffer again = fb;
-    CHECK(scanrast::draw_indexed(again, std::span<const ClipVertex>(v), std::span(quad_indices), off).fragments_passed ==
-          n);
+    CHECK(
+        scanrast::draw_indexed(again, std::span<const ClipVertex>(v), std::span(quad_indices), off).fragments_passed ==
+        n);
 
     // Through draw() with identity matrices (clip = the mesh's positions, w = 1).
     const Mesh m = scanrast::quad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});

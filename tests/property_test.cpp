@@ -84,8 +84,8 @@ std::vector<double> axis(Rng& rng, int n, double L, bool geometric, double jitte
     std::vector<double> t(std::size_t(n) + 1);
     for (int i = 0; i <= n; ++i) {
         const double u = 2.0 * i / n - 1.0;  // -1 .. 1
-        t[std::size_t(i)] = geometric ? (u < 0 ? -1.0 : 1.0) * L * (std::pow(1e2, std::abs(u)) - 1.0) / (1e2 - 1.0)
-                                      : L * u;
+        t[std::size_t(i)] =
+            geometric ? (u < 0 ? -1.0 : 1.0) * L * (std::pow(1e2, std::abs(u)) - 1.0) / (1e2 - 1.0) : L * u;
     }
     for (int i = 1; i < n; ++i) {
         const double lo = t[std::size_t(i - 1)], hi = t[std::size_t(i + 1)], here = t[std::size_t(i)];
@@ -155,7 +155,8 @@ Case make_case(Rng& rng, int kind) {
             const glm::dvec2 q = boundary(t);
             ring.push_back({float(q.x), float(q.y), z()});
         }
-        for (std::size_t i = 0; i < ring.size(); ++i) add_triangle(c.mesh, centre, ring[i], ring[(i + 1) % ring.size()]);
+        for (std::size_t i = 0; i < ring.size(); ++i)
+            add_triangle(c.mesh, centre, ring[i], ring[(i + 1) % ring.size()]);
     }
     return c;
 }
@@ -183,8 +184,8 @@ Result draw(const Case& c, Path path) {
 }
 
 bool same_stats(const Stats& a, const Stats& b) {
-    return a.triangles_in == b.triangles_in && a.dropped_non_finite == b.dropped_non_finite &&
-           a.outside == b.outside && a.clipped == b.clipped && a.culled == b.culled && a.degenerate == b.degenerate &&
+    return a.triangles_in == b.triangles_in && a.dropped_non_finite == b.dropped_non_finite && a.outside == b.outside &&
+           a.clipped == b.clipped && a.culled == b.culled && a.degenerate == b.degenerate &&
            a.rasterized == b.rasterized && a.fragments_shaded == b.fragments_shaded &&
            a.fragments_passed == b.fragments_passed;
 }
@@ -218,8 +219,8 @@ TEST_CASE("property: random tilings cover every pixel exactly once, identically 
             }
         const bool ok = ref.stats.fragments_shaded == pixels && fast.stats.fragments_shaded == pixels &&
                         unwritten == 0 && canary == 0 && differ == 0 && same_stats(ref.stats, fast.stats) &&
-                        ref.stats.dropped_non_finite == 0 && ref.stats.outside + ref.stats.degenerate +
-                        ref.stats.rasterized == ref.stats.triangles_in;
+                        ref.stats.dropped_non_finite == 0 &&
+                        ref.stats.outside + ref.stats.degenerate + ref.stats.rasterized == ref.stats.triangles_in;
         if (!ok) {
             ++failures;
             INFO("seed " << hex(seed) << ", case " << cases << " (" << (kind == 0 ? "grid" : "fan") << ", viewport "
@@ -236,8 +237,8 @@ TEST_CASE("property: random tilings cover every pixel exactly once, identically 
         clipped += ref.stats.clipped;
         ++cases;
     }
-    MESSAGE("seed " << hex(seed) << ": " << cases << " tilings, " << triangles << " triangles on each path ("
-                    << clipped << " clipped), scale " << scale);
+    MESSAGE("seed " << hex(seed) << ": " << cases << " tilings, " << triangles << " triangles on each path (" << clipped
+                    << " clipped), scale " << scale);
     CHECK(failures == 0);
     CHECK(triangles >= want);
     CHECK(clipped > triangles / 200);

@@ -132,8 +132,7 @@ Options no_cull() {
 }
 
 // The first pixel where the mask differs from expected(x, y), "" if none.
-template <class Expected>
-std::string mask_difference(const Mask& m, Expected&& expected) {
+template <class Expected> std::string mask_difference(const Mask& m, Expected&& expected) {
     int bad = 0;
     std::string first;
     for (int y = 0; y < m.height; ++y)
@@ -193,8 +192,7 @@ std::vector<Vtx> as_vertices(const std::array<Fix, 3>& t, const Viewport& vp) {
     return {from_fix(t[0], vp), from_fix(t[1], vp), from_fix(t[2], vp)};
 }
 
-template <class F>
-std::string oracle_difference(const Mask& m, F&& oracle) {
+template <class F> std::string oracle_difference(const Mask& m, F&& oracle) {
     return mask_difference(m, [&](int x, int y) { return oracle(x, y) ? 1 : 0; });
 }
 

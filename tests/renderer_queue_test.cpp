@@ -27,9 +27,13 @@ using scanrast::Renderer;
 // a concept, so that the deleted overload makes the requirement false
 // rather than the program ill-formed.)
 template <class R>
-concept draws_temporary_mesh = requires(R& r, const Pipeline& p) { r.draw(scanrast::uv_sphere(8, 16), p); };
+concept draws_temporary_mesh = requires(R& r, const Pipeline& p) {
+    r.draw(scanrast::uv_sphere(8, 16), p);
+};
 template <class R>
-concept draws_mesh = requires(R& r, const Mesh& m, const Pipeline& p) { r.draw(m, p); };
+concept draws_mesh = requires(R& r, const Mesh& m, const Pipeline& p) {
+    r.draw(m, p);
+};
 static_assert(!draws_temporary_mesh<Renderer>);
 static_assert(draws_mesh<Renderer>);
 

@@ -36,7 +36,8 @@ Comparison compare(const Framebuffer& fast, const Framebuffer& ref) {
             c.coverage_mismatches += a != b;
             c.depth_mismatches += std::abs(fast.depth(x, y) - ref.depth(x, y)) > 1e-6f;
             const scanrast::Rgba8 p = fast.colour(x, y), q = ref.colour(x, y);
-            c.colour_mismatches += std::abs(p.r - q.r) > 1 || std::abs(p.g - q.g) > 1 || std::abs(p.b - q.b) > 1 || p.a != q.a;
+            c.colour_mismatches +=
+                std::abs(p.r - q.r) > 1 || std::abs(p.g - q.g) > 1 || std::abs(p.b - q.b) > 1 || p.a != q.a;
         }
     return c;
 }
@@ -57,8 +58,8 @@ void check_stats_equal(const scanrast::Stats& a, const scanrast::Stats& b) {
 // the reference: the same statistics, depth within 1e-6 and colour within
 // 1/255 at every pixel. Returns the reference's statistics (and the fast
 // path's image in *fast_image if given).
-scanrast::Stats check_fast_matches_reference(const scanrast::Mesh& m, const scanrast::Pipeline& p, int width, int height,
-                                             float clear_depth, Framebuffer* fast_image = nullptr) {
+scanrast::Stats check_fast_matches_reference(const scanrast::Mesh& m, const scanrast::Pipeline& p, int width,
+                                             int height, float clear_depth, Framebuffer* fast_image = nullptr) {
     Framebuffer ref(width, height), fast(width, height);
     ref.clear({0, 0, 0, 1}, clear_depth);
     fast.clear({0, 0, 0, 1}, clear_depth);
@@ -131,7 +132,8 @@ TEST_CASE("random meshes, every option: the fast path matches the reference") {
         scanrast::Options& o = p.options;
         o.cull = std::array{scanrast::CullMode::none, scanrast::CullMode::back, scanrast::CullMode::front}[round % 3];
         o.shading = round % 4 == 1 ? scanrast::Shading::flat : scanrast::Shading::gouraud;
-        o.interpolation = round % 6 == 2 ? scanrast::Interpolation::screen_linear : scanrast::Interpolation::perspective;
+        o.interpolation =
+            round % 6 == 2 ? scanrast::Interpolation::screen_linear : scanrast::Interpolation::perspective;
         o.depth_func = std::array{scanrast::DepthFunc::less, scanrast::DepthFunc::lequal, scanrast::DepthFunc::greater,
                                   scanrast::DepthFunc::always}[round % 4];
         o.depth_write = round % 7 != 3;
@@ -170,9 +172,10 @@ TEST_CASE("tiny overlapping triangles keep submission order, also drawn 16 at a 
         scanrast::Options& o = p.options;
         o.cull = scanrast::CullMode::none;
         o.shading = round % 3 == 1 ? scanrast::Shading::flat : scanrast::Shading::gouraud;
-        o.depth_func = std::array{scanrast::DepthFunc::always, scanrast::DepthFunc::less, scanrast::DepthFunc::lequal,
-                                  scanrast::DepthFunc::equal, scanrast::DepthFunc::greater, scanrast::DepthFunc::gequal,
-                                  scanrast::DepthFunc::notequal, scanrast::DepthFunc::never}[round % 8];
+        o.depth_func =
+            std::array{scanrast::DepthFunc::always,   scanrast::DepthFunc::less,    scanrast::DepthFunc::lequal,
+                       scanrast::DepthFunc::equal,    scanrast::DepthFunc::greater, scanrast::DepthFunc::gequal,
+                       scanrast::DepthFunc::notequal, scanrast::DepthFunc::never}[round % 8];
         o.depth_write = round % 16 < 12;
         o.depth_test = round % 16 != 15;
         const scanrast::Stats rs = check_fast_matches_reference(m, p, width, height, round % 2 ? 0.5f : 1.0f);
@@ -231,7 +234,8 @@ TEST_CASE("large draws: vertices lit as their triangles reach them, in any index
                 for (std::size_t t = 0; t < order.size(); ++t) order[t] = t;
                 std::shuffle(order.begin(), order.end(), rng);
                 for (std::size_t t = 0; t < order.size(); ++t)
-                    for (int k = 0; k < 3; ++k) s.indices[3 * t + std::size_t(k)] = label[m.indices[3 * order[t] + std::size_t(k)]];
+                    for (int k = 0; k < 3; ++k)
+                        s.indices[3 * t + std::size_t(k)] = label[m.indices[3 * order[t] + std::size_t(k)]];
                 m = std::move(s);
             }
             for (const std::size_t i : {std::size_t(5), std::size_t(9000), m.positions.size() - 7})
@@ -300,8 +304,8 @@ TEST_CASE("Renderer: bad input is refused before anything is drawn") {
         scanrast::Pipeline pt;
         pt.options.threads = threads;
         rt.draw(big, pt);
-        const std::string first = "mesh index " + std::to_string(big.positions.size() + from) + " at position " +
-                                  std::to_string(from);
+        const std::string first =
+            "mesh index " + std::to_string(big.positions.size() + from) + " at position " + std::to_string(from);
         CHECK_THROWS_WITH_AS(rt.flush(fb), doctest::Contains(first.c_str()), scanrast::error);
         CHECK(same_pixels(fb, before));
     }
@@ -319,7 +323,8 @@ TEST_CASE("per-pixel Phong in lanes matches the reference's per-fragment lightin
             ro.path = scanrast::Path::reference;
             Framebuffer ref(480, 270), fast(480, 270);
             scanrast::Scene scene = s;
-            if (clipped) scene.eye = {0.85f, 0.0f, 0.85f};  // 0.095 from the sphere at (0.5, 0, 0.5): the near plane cuts it
+            if (clipped)
+                scene.eye = {0.85f, 0.0f, 0.85f};  // 0.095 from the sphere at (0.5, 0, 0.5): the near plane cuts it
             const scanrast::Stats rs = scanrast::render(scene, ref, model, ro);
             const scanrast::Stats fs = scanrast::render(scene, fast, model, fo);
             check_stats_equal(fs, rs);

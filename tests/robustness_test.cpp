@@ -79,7 +79,9 @@ enum class Via { draw_triangles, draw_reference, draw_fast };
 constexpr Via vias[] = {Via::draw_triangles, Via::draw_reference, Via::draw_fast};
 constexpr Path paths[] = {Path::reference, Path::fast};
 std::string via_name(Via v) {
-    return v == Via::draw_triangles ? "draw_triangles" : v == Via::draw_reference ? "draw, reference path" : "draw, fast path";
+    return v == Via::draw_triangles   ? "draw_triangles"
+           : v == Via::draw_reference ? "draw, reference path"
+                                      : "draw, fast path";
 }
 std::string path_name(Path p) { return p == Path::reference ? "reference path" : "fast path"; }
 
@@ -94,7 +96,8 @@ struct Frame {
     }
     // The NDC position of pixel centre (x, y).
     glm::dvec2 ndc(int x, int y) const {
-        return {2.0 * (x + 0.5 - viewport.x) / viewport.width - 1.0, 2.0 * (y + 0.5 - viewport.y) / viewport.height - 1.0};
+        return {2.0 * (x + 0.5 - viewport.x) / viewport.width - 1.0,
+                2.0 * (y + 0.5 - viewport.y) / viewport.height - 1.0};
     }
 };
 
@@ -108,9 +111,9 @@ struct Drawn {
     std::vector<int> count;  // per pixel, y * width + x: how many triangles cover it
     Stats stats;
     int width = 0;
-    int canary_changed = 0;    // pixels outside the viewport that changed
-    int bad_depth = 0;         // depths outside [0, 1] (NaN included)
-    int overlapping = 0;       // triangles whose fragments outnumber the pixels they changed
+    int canary_changed = 0;  // pixels outside the viewport that changed
+    int bad_depth = 0;       // depths outside [0, 1] (NaN included)
+    int overlapping = 0;     // triangles whose fragments outnumber the pixels they changed
     int at(int x, int y) const { return count[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
     int total() const {
         int n = 0;
@@ -222,8 +225,8 @@ Stats draw_overflowing(Framebuffer& fb, const std::array<glm::dvec4, 3>& v, Path
     p.lighting = false;
     p.options = no_cull();
     p.options.path = path;
-    p.projection = glm::mat4(glm::vec4(v[0] / two_100), glm::vec4(v[1] / two_100), glm::vec4(v[2] / two_100),
-                             glm::vec4(0.0f));
+    p.projection =
+        glm::mat4(glm::vec4(v[0] / two_100), glm::vec4(v[1] / two_100), glm::vec4(v[2] / two_100), glm::vec4(0.0f));
     return scanrast::draw(fb, m, p);
 }
 
@@ -347,9 +350,12 @@ TEST_CASE("robustness: w = -0, w below the smallest normal float, w = -FLT_MAX: 
     check_nothing_drawn(
         {
             {"every w = -0", {cv(-0.5f, -0.5f, 0, -0.0f), cv(0.5f, -0.5f, 0, -0.0f), cv(0, 0.5f, 0, -0.0f)}},
-            {"every w subnormal", {cv(-1e-39f, -1e-39f, 0, 1e-39f), cv(1e-39f, -1e-39f, 0, 1e-39f), cv(0, 1e-39f, 0, denorm_f)}},
-            {"every w -FLT_MAX", {cv(-max_f, -max_f, 0, -max_f), cv(max_f, -max_f, 0, -max_f), cv(0, max_f, 0, -max_f)}},
-            {"every w = 0, coordinates FLT_MAX", {cv(-max_f, -max_f, max_f, 0), cv(max_f, -max_f, -max_f, 0), cv(0, max_f, 0, 0)}},
+            {"every w subnormal",
+             {cv(-1e-39f, -1e-39f, 0, 1e-39f), cv(1e-39f, -1e-39f, 0, 1e-39f), cv(0, 1e-39f, 0, denorm_f)}},
+            {"every w -FLT_MAX",
+             {cv(-max_f, -max_f, 0, -max_f), cv(max_f, -max_f, 0, -max_f), cv(0, max_f, 0, -max_f)}},
+            {"every w = 0, coordinates FLT_MAX",
+             {cv(-max_f, -max_f, max_f, 0), cv(max_f, -max_f, -max_f, 0), cv(0, max_f, 0, 0)}},
             {"w < 0 by one subnormal", {cv(0, 0, 0, -denorm_f), cv(1, 0, 0, -denorm_f), cv(0, 1, 0, -denorm_f)}},
         },
         Counted::outside);
@@ -367,9 +373,12 @@ TEST_CASE("robustness: collinear and repeated vertices at any scale, and across 
             {"collinear, FLT_MAX apart", {cv(-max_f, 0.25f, 0, 1), cv(0.5f, 0.25f, 0, 1), cv(max_f, 0.25f, 0, 1)}},
             // (x, y, w) of the third is a combination of the others': one line
             // through the eye, on the screen, with w of both signs.
-            {"projectively collinear, mixed-sign w", {cv(0.5f, 0.25f, 0, 1), cv(-0.25f, 0.5f, 0, -2), cv(0, 1.25f, 0, -3)}},
-            {"repeated vertex, the other behind the eye", {cv(0.2f, 0.3f, 0, 1), cv(0.2f, 0.3f, 0, 1), cv(0.5f, 0.1f, 0, -1)}},
-            {"repeated vertex, the other at 1e38", {cv(0.2f, 0.3f, 0, 1), cv(1e38f, -1e38f, 0, 1), cv(0.2f, 0.3f, 0, 1)}},
+            {"projectively collinear, mixed-sign w",
+             {cv(0.5f, 0.25f, 0, 1), cv(-0.25f, 0.5f, 0, -2), cv(0, 1.25f, 0, -3)}},
+            {"repeated vertex, the other behind the eye",
+             {cv(0.2f, 0.3f, 0, 1), cv(0.2f, 0.3f, 0, 1), cv(0.5f, 0.1f, 0, -1)}},
+            {"repeated vertex, the other at 1e38",
+             {cv(0.2f, 0.3f, 0, 1), cv(1e38f, -1e38f, 0, 1), cv(0.2f, 0.3f, 0, 1)}},
             {"all three at one point, w = 1e-30", {cv(0, 0, 0, 1e-30f), cv(0, 0, 0, 1e-30f), cv(0, 0, 0, 1e-30f)}},
         },
         Counted::outside_or_degenerate);
@@ -399,7 +408,8 @@ TEST_CASE("robustness: slivers between pixel centres draw nothing on both paths"
         // Long slivers through the guard band (clipped), with various w.
         {"between rows, 1e5 pixels long", {at(-1e5, 10.6), at(1e5, 10.7, 2.0), at(1e5, 11.4, 0.5)}},
         {"between columns, 1e7 pixels long", {at(4.6, -1e7, 3.0), at(5.4, 1e7), at(4.55, 1e7, 0.25)}},
-        {"between rows, crossing the near plane", {cv(-1, 10.6f / 16 - 1, -3, 1), cv(1, 10.7f / 16 - 1, 0, 1), cv(1, 11.4f / 16 - 1, 0.5f, 1)}},
+        {"between rows, crossing the near plane",
+         {cv(-1, 10.6f / 16 - 1, -3, 1), cv(1, 10.7f / 16 - 1, 0, 1), cv(1, 11.4f / 16 - 1, 0.5f, 1)}},
     };
     for (const Via via : vias) {
         for (const auto& c : slivers) {
@@ -522,11 +532,14 @@ TEST_CASE("robustness: a fan whose clipped sliver snapping folds over its tip co
     // winding number instead.
     const Frame fr{6, 22, {2, 2, 2, 18}};
     const ClipVertex c = cv(1.38377702f, -0.582032323f, 1.30354965f, 1.30307245f);
-    const std::vector<ClipVertex> ring = {
-        cv(-0.103655346f, -0.103655346f, -0.153592557f, 0.0615785271f), cv(1.76642609f, -1.76642609f, -2.47081232f, 1.04938066f),
-        cv(2.10099316f, 2.03508067f, -0.789562821f, 1.24813688f),     cv(0.287780106f, 0.287780106f, 0.213754714f, 0.170961514f),
-        cv(-0.595493317f, 0.595493317f, -0.82194221f, 0.353764683f),  cv(-2.23382378f, 1.60583353f, 0.622974277f, 1.32704759f),
-        cv(-0.869215846f, 0.475458503f, 0.127385929f, 0.516375005f),  cv(-1.9998939f, -1.98988461f, 3.56423044f, 1.18807685f)};
+    const std::vector<ClipVertex> ring = {cv(-0.103655346f, -0.103655346f, -0.153592557f, 0.0615785271f),
+                                          cv(1.76642609f, -1.76642609f, -2.47081232f, 1.04938066f),
+                                          cv(2.10099316f, 2.03508067f, -0.789562821f, 1.24813688f),
+                                          cv(0.287780106f, 0.287780106f, 0.213754714f, 0.170961514f),
+                                          cv(-0.595493317f, 0.595493317f, -0.82194221f, 0.353764683f),
+                                          cv(-2.23382378f, 1.60583353f, 0.622974277f, 1.32704759f),
+                                          cv(-0.869215846f, 0.475458503f, 0.127385929f, 0.516375005f),
+                                          cv(-1.9998939f, -1.98988461f, 3.56423044f, 1.18807685f)};
     std::vector<ClipVertex> fan;
     for (std::size_t i = 0; i < ring.size(); ++i) fan.insert(fan.end(), {c, ring[i], ring[(i + 1) % ring.size()]});
     for (const Via via : vias) {
@@ -549,11 +562,14 @@ TEST_CASE("robustness: a clipped sliver that snapping turned round is not drawn 
     // (projected_winding) covers only what rounding gave it: degenerate.
     const Frame fr{6, 22, {2, 2, 2, 18}};
     const ClipVertex c = cv(3.36324024f, 3.36324024f, -5.95330763f, 2.0f);
-    const std::vector<ClipVertex> ring = {
-        cv(-0.46959427f, -0.46959427f, 0.836915553f, 0.278971851f),   cv(3.36660695f, -3.36660695f, 6.0f, 2.0f),
-        cv(1.60530412f, 1.60530412f, 2.86098886f, 0.953662932f),      cv(-3.36660695f, 3.36660695f, -2.5905242f, 2.0f),
-        cv(-0.0016833035f, 0.000797473243f, -0.003f, 0.001f),         cv(-0.0016833035f, 0.000340893632f, -0.003f, 0.001f),
-        cv(-0.0016833035f, -0.00109336642f, -0.003f, 0.001f),         cv(-0.0016833035f, -0.00168309803f, -0.003f, 0.001f)};
+    const std::vector<ClipVertex> ring = {cv(-0.46959427f, -0.46959427f, 0.836915553f, 0.278971851f),
+                                          cv(3.36660695f, -3.36660695f, 6.0f, 2.0f),
+                                          cv(1.60530412f, 1.60530412f, 2.86098886f, 0.953662932f),
+                                          cv(-3.36660695f, 3.36660695f, -2.5905242f, 2.0f),
+                                          cv(-0.0016833035f, 0.000797473243f, -0.003f, 0.001f),
+                                          cv(-0.0016833035f, 0.000340893632f, -0.003f, 0.001f),
+                                          cv(-0.0016833035f, -0.00109336642f, -0.003f, 0.001f),
+                                          cv(-0.0016833035f, -0.00168309803f, -0.003f, 0.001f)};
     std::vector<ClipVertex> fan;
     for (std::size_t i = 0; i < ring.size(); ++i) fan.insert(fan.end(), {c, ring[i], ring[(i + 1) % ring.size()]});
     CHECK(scanrast::projected_winding(fan[21].position, fan[22].position, fan[23].position) == 1);
@@ -679,12 +695,14 @@ TEST_CASE("robustness: NaN, infinite and zero normals are lit by emission and am
     const glm::vec3 want = mat.emission + global * mat.ambient + mat.ambient * light.ambient;
     const Rgba8 expected = scanrast::to_rgba8(glm::vec4(want, 1.0f));
     const std::vector<std::pair<std::string, glm::vec3>> normals = {
-        {"NaN", {nan_f, 0, 1}}, {"all NaN", glm::vec3(nan_f)}, {"+inf", {0, 0, inf_f}}, {"-inf", {-inf_f, 0, 0}},
-        {"zero", {0, 0, 0}},    {"-0", {-0.0f, -0.0f, -0.0f}},
+        {"NaN", {nan_f, 0, 1}},   {"all NaN", glm::vec3(nan_f)}, {"+inf", {0, 0, inf_f}},
+        {"-inf", {-inf_f, 0, 0}}, {"zero", {0, 0, 0}},           {"-0", {-0.0f, -0.0f, -0.0f}},
     };
     for (const Path path : paths)
-        for (const scanrast::Shading shading : {scanrast::Shading::gouraud, scanrast::Shading::flat, scanrast::Shading::phong})
-            for (const scanrast::LightingModel model : {scanrast::LightingModel::opengl, scanrast::LightingModel::phong})
+        for (const scanrast::Shading shading :
+             {scanrast::Shading::gouraud, scanrast::Shading::flat, scanrast::Shading::phong})
+            for (const scanrast::LightingModel model :
+                 {scanrast::LightingModel::opengl, scanrast::LightingModel::phong})
                 for (const auto& n : normals) {
                     INFO(path_name(path) << ", shading " << int(shading) << ", model " << int(model) << ", normal "
                                          << n.first);
@@ -800,7 +818,8 @@ TEST_CASE("robustness: huge finite light and material values: no NaN, the fast p
 // A clip that produces the most vertices possible: no buffer overflow
 // ---------------------------------------------------------------------------
 
-TEST_CASE("robustness: the 9-vertex clip (near, far and all four guard planes) covers the viewport once on both paths") {
+TEST_CASE(
+    "robustness: the 9-vertex clip (near, far and all four guard planes) covers the viewport once on both paths") {
     // The triangle of clip_test's max_clip_vertices case: in coordinates
     // normalised to the guard band, the near and far planes cut two corners
     // off the square and the triangle's edges three more, so its clipped
@@ -811,8 +830,8 @@ TEST_CASE("robustness: the 9-vertex clip (near, far and all four guard planes) c
     const double left = 2.0 * -g / fr.width - 1.0, right = 2.0 * g / fr.width - 1.0;
     const double bottom = 2.0 * -g / fr.height - 1.0, top = 2.0 * g / fr.height - 1.0;
     const auto at = [&](double u, double v) {
-        return cv(float(0.5 * (left + right) + 0.5 * (right - left) * u), float(0.5 * (bottom + top) + 0.5 * (top - bottom) * v),
-                  float((u + v) / 1.5), 1.0f);
+        return cv(float(0.5 * (left + right) + 0.5 * (right - left) * u),
+                  float(0.5 * (bottom + top) + 0.5 * (top - bottom) * v), float((u + v) / 1.5), 1.0f);
     };
     const std::vector<ClipVertex> t = {at(0.535 / 1.3, 1.55 + 0.535 / 1.3), at(-2.55 / 1.3, 1.55 - 2.55 / 1.3),
                                        at(1.0 + 0.3 * 1.3 / 0.91, -1.3 / 0.91)};
@@ -862,9 +881,9 @@ TEST_CASE("robustness: clip_triangle keeps every vertex inside the clip volume w
     const ClipVertex a = cv(-1.94117641f, -1.94117641f, -1.98805213f, 1.17605877f),
                      b = cv(-1.94117641f, -1.94117641f, -1.94117641f, -1.94117641f),
                      c = cv(45396992.0f, 45396992.0f, 1.32164616e+11f, 9.89016883e+10f);
-    const std::uint32_t mask = (scanrast::outcode(vol, a.position) | scanrast::outcode(vol, b.position) |
-                                scanrast::outcode(vol, c.position)) &
-                               scanrast::clip_planes_mask;
+    const std::uint32_t mask =
+        (scanrast::outcode(vol, a.position) | scanrast::outcode(vol, b.position) | scanrast::outcode(vol, c.position)) &
+        scanrast::clip_planes_mask;
     const scanrast::ClipPolygon poly = scanrast::clip_triangle(vol, a, b, c, mask);
     CHECK(poly.count <= scanrast::max_clip_vertices);
     for (int k = 0; k < poly.count; ++k) {
@@ -887,11 +906,12 @@ TEST_CASE("robustness: clip_triangle keeps the corner of two planes on its edge 
     // z = 3 w / 1e-38, far outside the far plane. The corner is used only
     // where it lies on the edge.
     const scanrast::ClipVolume vol = scanrast::clip_volume(2123, 2123, 14264, 14264);
-    const ClipVertex a = cv(1.30588245f, 1.30588245f, 3, 3), b = cv(-47031, 9.5370342e-07f, 9.53674316e-07f, 5.0706024e+30f),
+    const ClipVertex a = cv(1.30588245f, 1.30588245f, 3, 3),
+                     b = cv(-47031, 9.5370342e-07f, 9.53674316e-07f, 5.0706024e+30f),
                      c = cv(-3.09480287e+26f, -3.09480287e+26f, -3.09480287e+26f, -3.24513602e+32f);
-    const std::uint32_t mask = (scanrast::outcode(vol, a.position) | scanrast::outcode(vol, b.position) |
-                                scanrast::outcode(vol, c.position)) &
-                               scanrast::clip_planes_mask;
+    const std::uint32_t mask =
+        (scanrast::outcode(vol, a.position) | scanrast::outcode(vol, b.position) | scanrast::outcode(vol, c.position)) &
+        scanrast::clip_planes_mask;
     const scanrast::ClipPolygon poly = scanrast::clip_triangle(vol, a, b, c, mask);
     CHECK(poly.count >= 3);
     for (int k = 0; k < poly.count; ++k) {
@@ -919,8 +939,9 @@ struct ClipOfTransformed {
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
-ClipOfTransformed clip_transformed(const scanrast::ClipVolume& vol, const glm::mat4& m, const glm::vec3* pos,
-                                   const std::uint32_t* idx, std::uint32_t crossing) {
+ClipOfTransformed
+clip_transformed(const scanrast::ClipVolume& vol, const glm::mat4& m, const glm::vec3* pos, const std::uint32_t* idx,
+                 std::uint32_t crossing) {
     ClipVertex v[3];
     for (int k = 0; k < 3; ++k) v[k].position = scanrast::transform_point(m, pos[idx[k]]);
     const scanrast::ClipPolygon poly = scanrast::clip_triangle(vol, v[0], v[1], v[2], crossing);
@@ -937,10 +958,10 @@ TEST_CASE("robustness: a clip position is a float wherever it is used, so both p
     // reached the clipper as the double 0x1.0241f74d62d8p+2 instead of the
     // float 0x1.0241f8p+2, and the polygon came out empty instead of 3
     // vertices. The reference's vertex stage rounds, so the paths disagreed.
-    const float e[16] = {0x1.7b002p-3f,  0x1.6640bcp+0f,  0x1.6640bcp+0f,  0x1.6640bcp+0f,
-                         0x1.833ce4p+0f, 0x1.5d0ecep+1f,  0x1.5d0ecep+1f,  0x1.5d0ecep+1f,
+    const float e[16] = {0x1.7b002p-3f,   0x1.6640bcp+0f,  0x1.6640bcp+0f,  0x1.6640bcp+0f,
+                         0x1.833ce4p+0f,  0x1.5d0ecep+1f,  0x1.5d0ecep+1f,  0x1.5d0ecep+1f,
                          -0x1.b892e6p+1f, -0x1.1d228ap+1f, -0x1.1d228ap+1f, -0x1.1d228ap+1f,
-                         0x1.0716dap+3f, -0x1.2cb858p+3f, -0x1.cce024p+2f, -0x1.297254p+3f};
+                         0x1.0716dap+3f,  -0x1.2cb858p+3f, -0x1.cce024p+2f, -0x1.297254p+3f};
     glm::mat4 m;
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r) m[c][r] = e[c * 4 + r];

@@ -81,8 +81,8 @@ TEST_CASE("pixel_bounds: lanes, int32 and int64 agree with ceil and floor of min
         Lanes x[3], y[3];
         for (int k = 0; k < N; ++k)
             for (int i = 0; i < 3; ++i) x[i].v[k] = coordinate(rng), y[i].v[k] = coordinate(rng);
-        const auto lanes = scanrast::pixel_bounds(x[0].load(), y[0].load(), x[1].load(), y[1].load(), x[2].load(),
-                                                  y[2].load());
+        const auto lanes =
+            scanrast::pixel_bounds(x[0].load(), y[0].load(), x[1].load(), y[1].load(), x[2].load(), y[2].load());
         const Lanes x0 = stored(lanes.x0), y0 = stored(lanes.y0), x1 = stored(lanes.x1), y1 = stored(lanes.y1);
         for (int k = 0; k < N; ++k) {
             const std::int64_t xs[3] = {x[0].v[k], x[1].v[k], x[2].v[k]}, ys[3] = {y[0].v[k], y[1].v[k], y[2].v[k]};
@@ -143,24 +143,24 @@ TEST_CASE("signed_area2 and cull_keeps: int32 and double lanes agree with int64 
             }
         std::uint32_t pos = 0, neg = 0;
         if (small) {
-            const Lanes area = stored(scanrast::signed_area2(x[0].load(), y[0].load(), x[1].load(), y[1].load(),
-                                                             x[2].load(), y[2].load()));
+            const Lanes area = stored(
+                scanrast::signed_area2(x[0].load(), y[0].load(), x[1].load(), y[1].load(), x[2].load(), y[2].load()));
             for (int k = 0; k < N; ++k) {
                 pos |= std::uint32_t(area.v[k] > 0) << k;
                 neg |= std::uint32_t(area.v[k] < 0) << k;
             }
         } else {
             for (int h = 0; h < N; h += DW) {
-                const D area = scanrast::signed_area2(D::load_int(x[0].v + h), D::load_int(y[0].v + h),
-                                                      D::load_int(x[1].v + h), D::load_int(y[1].v + h),
-                                                      D::load_int(x[2].v + h), D::load_int(y[2].v + h));
+                const D area =
+                    scanrast::signed_area2(D::load_int(x[0].v + h), D::load_int(y[0].v + h), D::load_int(x[1].v + h),
+                                           D::load_int(y[1].v + h), D::load_int(x[2].v + h), D::load_int(y[2].v + h));
                 pos |= (area > D::set1(0.0)) << h;
                 neg |= (area < D::set1(0.0)) << h;
             }
         }
         for (int k = 0; k < N; ++k) {
-            const std::int64_t area = scanrast::signed_area2<std::int64_t>(x[0].v[k], y[0].v[k], x[1].v[k], y[1].v[k],
-                                                                           x[2].v[k], y[2].v[k]);
+            const std::int64_t area =
+                scanrast::signed_area2<std::int64_t>(x[0].v[k], y[0].v[k], x[1].v[k], y[1].v[k], x[2].v[k], y[2].v[k]);
             CAPTURE(x[0].v[k]);
             CAPTURE(y[0].v[k]);
             CAPTURE(x[1].v[k]);

@@ -30,9 +30,7 @@ std::vector<Light> mixed_lights() {
     return {a, b, c};
 }
 
-Material shiny() {
-    return {{0.2f, 0.1f, 0.05f}, {0.7f, 0.5f, 0.3f}, {0.8f, 0.8f, 0.8f}, {0.02f, 0.0f, 0.0f}, 40.0f};
-}
+Material shiny() { return {{0.2f, 0.1f, 0.05f}, {0.7f, 0.5f, 0.3f}, {0.8f, 0.8f, 0.8f}, {0.02f, 0.0f, 0.0f}, 40.0f}; }
 
 // A bumpy height field whose vertices sit exactly on pixel centres under an
 // orthographic projection onto a W x H framebuffer: vertex (i, j) at pixel
@@ -198,8 +196,8 @@ TEST_CASE("per-pixel Phong on a coarse sphere matches the analytic sphere; Goura
     double phong_worst = 0, phong_mean = 0, gouraud_worst = 0, gouraud_mean = 0;
     errors(Shading::phong, phong_worst, phong_mean);
     errors(Shading::gouraud, gouraud_worst, gouraud_mean);
-    INFO("phong: worst " << phong_worst << " mean " << phong_mean << "; gouraud: worst " << gouraud_worst
-                            << " mean " << gouraud_mean);
+    INFO("phong: worst " << phong_worst << " mean " << phong_mean << "; gouraud: worst " << gouraud_worst << " mean "
+                         << gouraud_mean);
     CHECK(phong_worst < 0.02);
     CHECK(phong_mean < 0.002);
     CHECK(gouraud_worst > 5.0 * phong_worst);

@@ -110,7 +110,7 @@ TEST_CASE("The normal matrix (M^-1)^T keeps normals perpendicular to surfaces un
     // tangents to M t; normals must go to N n with N = (M^-1)^T, because
     // (N n).(M t) = n^T M^-1 M t = n.t = 0.
     glm::mat4 shear(1.0f);
-    shear[1][0] = 0.7f;  // x += 0.7 y
+    shear[1][0] = 0.7f;   // x += 0.7 y
     shear[2][1] = -0.4f;  // y -= 0.4 z
     const std::array<glm::mat4, 5> matrices{
         glm::scale(glm::mat4(1.0f), glm::vec3(3.0f, 1.0f, 0.25f)),
@@ -192,10 +192,14 @@ TEST_CASE("unit_or_zero: a unit vector, or zero for NaN, infinite and zero-lengt
         }
     }
     SUBCASE("zero for NaN, infinity, zero length") {
-        const std::array<glm::vec3, 8> bad{glm::vec3(qnan, 0.0f, 1.0f),      glm::vec3(0.0f, qnan, 0.0f),
-                                           glm::vec3(qnan),                  glm::vec3(infinity, 0.0f, 0.0f),
-                                           glm::vec3(1.0f, -infinity, 0.0f), glm::vec3(infinity, qnan, 1.0f),
-                                           glm::vec3(0.0f),                  glm::vec3(-0.0f, 0.0f, -0.0f)};
+        const std::array<glm::vec3, 8> bad{glm::vec3(qnan, 0.0f, 1.0f),
+                                           glm::vec3(0.0f, qnan, 0.0f),
+                                           glm::vec3(qnan),
+                                           glm::vec3(infinity, 0.0f, 0.0f),
+                                           glm::vec3(1.0f, -infinity, 0.0f),
+                                           glm::vec3(infinity, qnan, 1.0f),
+                                           glm::vec3(0.0f),
+                                           glm::vec3(-0.0f, 0.0f, -0.0f)};
         for (const glm::vec3& n : bad) {
             INFO("input (", n.x, ", ", n.y, ", ", n.z, ")");
             CHECK(scanrast::unit_or_zero(n) == glm::vec3(0.0f));
@@ -267,23 +271,23 @@ TEST_CASE("shade_vertex: a hand-computed lit vertex") {
     for (LightingModel model : models) {
         INFO("model ", model_name(model));
         const VertexShading s{true, &m, {{&sun, 1}, {0.2f, 0.2f, 0.2f}, model}};
-        const ClipVertex v = scanrast::shade_vertex(VertexTransform(tr), s, glm::vec3(0.0f), {0.0f, 0.0f, 1.0f},
-                                                    glm::vec3(0.0f));
+        const ClipVertex v =
+            scanrast::shade_vertex(VertexTransform(tr), s, glm::vec3(0.0f), {0.0f, 0.0f, 1.0f}, glm::vec3(0.0f));
         CHECK_NEAR3(glm::vec3(v.colour), glm::dvec3(0.84), tol);
         CHECK_NEAR3(v.eye_position, glm::dvec3(0.0, 0.0, -5.0), tol);
         CHECK_NEAR3(v.eye_normal, glm::dvec3(0.0, 0.0, 1.0), tol);
         CHECK_NEAR4(v.position, glm::dvec4(0.0, 0.0, -5.0, 1.0), tol);
         // Turned away from the light: 0.04 (the global ambient term only).
-        const ClipVertex away = scanrast::shade_vertex(VertexTransform(tr), s, glm::vec3(0.0f), {0.0f, 0.0f, -1.0f},
-                                                       glm::vec3(0.0f));
+        const ClipVertex away =
+            scanrast::shade_vertex(VertexTransform(tr), s, glm::vec3(0.0f), {0.0f, 0.0f, -1.0f}, glm::vec3(0.0f));
         CHECK_NEAR3(glm::vec3(away.colour), glm::dvec3(0.04), tol);
     }
     // A model scaled by (1, 1, 4) leaves the normal (0, 0, 1) pointing the same way
     // (the normal matrix gives (0, 0, 1/4), renormalised).
     tr.model = glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, 1.0f, 4.0f));
     const VertexShading s{true, &m, {{&sun, 1}, {0.2f, 0.2f, 0.2f}, LightingModel::opengl}};
-    const ClipVertex v = scanrast::shade_vertex(VertexTransform(tr), s, glm::vec3(0.0f), {0.0f, 0.0f, 1.0f},
-                                                glm::vec3(0.0f));
+    const ClipVertex v =
+        scanrast::shade_vertex(VertexTransform(tr), s, glm::vec3(0.0f), {0.0f, 0.0f, 1.0f}, glm::vec3(0.0f));
     CHECK_NEAR3(v.eye_normal, glm::dvec3(0.0, 0.0, 1.0), tol);
     CHECK_NEAR3(glm::vec3(v.colour), glm::dvec3(0.84), tol);
 }

@@ -24,7 +24,8 @@ int main() {
     const struct {
         const char* name;
         scanrast::Shading shading;
-    } modes[] = {{"gouraud", scanrast::Shading::gouraud}, {"flat", scanrast::Shading::flat},
+    } modes[] = {{"gouraud", scanrast::Shading::gouraud},
+                 {"flat", scanrast::Shading::flat},
                  {"phong", scanrast::Shading::phong}};
     for (const char* name : names) {
         const scanrast::Scene s = scanrast::make_scene(name);

@@ -89,19 +89,21 @@ void run_bench(const std::vector<std::string>& names, int frames, int threads, s
         }
         const double med = median(ms), mn = *std::min_element(ms.begin(), ms.end());
         const std::size_t tris = s.triangle_count();
-        std::printf("scene=%s w=%d h=%d tris=%zu median_ms=%.3f min_ms=%.3f mtris_per_s=%.6g threads=%d\n", name.c_str(),
-                    s.width, s.height, tris, med, mn, double(tris) / (med * 1e-3) / 1e6, renderer.threads());
+        std::printf("scene=%s w=%d h=%d tris=%zu median_ms=%.3f min_ms=%.3f mtris_per_s=%.6g threads=%d\n",
+                    name.c_str(), s.width, s.height, tris, med, mn, double(tris) / (med * 1e-3) / 1e6,
+                    renderer.threads());
         std::fflush(stdout);
     }
 }
 
 void print_stats(const std::string& what, int w, int h, const scanrast::Stats& s) {
-    std::printf("%s: %dx%d triangles=%llu rasterized=%llu culled=%llu clipped=%llu outside=%llu degenerate=%llu "
-                "non_finite=%llu fragments=%llu passed=%llu\n",
-                what.c_str(), w, h, (unsigned long long)s.triangles_in, (unsigned long long)s.rasterized,
-                (unsigned long long)s.culled, (unsigned long long)s.clipped, (unsigned long long)s.outside,
-                (unsigned long long)s.degenerate, (unsigned long long)s.dropped_non_finite,
-                (unsigned long long)s.fragments_shaded, (unsigned long long)s.fragments_passed);
+    std::printf(
+        "%s: %dx%d triangles=%llu rasterized=%llu culled=%llu clipped=%llu outside=%llu degenerate=%llu "
+        "non_finite=%llu fragments=%llu passed=%llu\n",
+        what.c_str(), w, h, (unsigned long long)s.triangles_in, (unsigned long long)s.rasterized,
+        (unsigned long long)s.culled, (unsigned long long)s.clipped, (unsigned long long)s.outside,
+        (unsigned long long)s.degenerate, (unsigned long long)s.dropped_non_finite,
+        (unsigned long long)s.fragments_shaded, (unsigned long long)s.fragments_passed);
 }
 
 }  // namespace

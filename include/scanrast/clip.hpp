@@ -70,13 +70,13 @@ inline ClipVolume clip_volume(int vx, int vy, int vw, int vh) noexcept {
     const double bottom = inwards(2.0 * (-g - vy) / vh - 1.0, false), top = inwards(2.0 * (g - vy) / vh - 1.0, true);
     ClipVolume v;
     v.planes = {{
-        {{0, 0, 0, 1}, -min_clip_w},   // w >= min_clip_w
-        {{0, 0, 1, 1}, 0.0},           // near: z >= -w
-        {{0, 0, -1, 1}, 0.0},          // far: z <= w
-        {{1, 0, 0, -left}, 0.0},       // x >= left w
-        {{-1, 0, 0, right}, 0.0},      // x <= right w
-        {{0, 1, 0, -bottom}, 0.0},     // y >= bottom w
-        {{0, -1, 0, top}, 0.0},        // y <= top w
+        {{0, 0, 0, 1}, -min_clip_w},  // w >= min_clip_w
+        {{0, 0, 1, 1}, 0.0},          // near: z >= -w
+        {{0, 0, -1, 1}, 0.0},         // far: z <= w
+        {{1, 0, 0, -left}, 0.0},      // x >= left w
+        {{-1, 0, 0, right}, 0.0},     // x <= right w
+        {{0, 1, 0, -bottom}, 0.0},    // y >= bottom w
+        {{0, -1, 0, top}, 0.0},       // y <= top w
     }};
     v.frustum = {{
         {{1, 0, 0, 1}, 0.0},
@@ -231,7 +231,8 @@ inline void clip_intersection(const ClipPlane& plane, int plane_index, const Cli
     const std::array<glm::vec4, 3> corners = {in.input[0].position, in.input[1].position, in.input[2].position};
     if (edge != 0) {
         const int e = (edge & 1) ? 0 : (edge & 2) ? 1 : 2;
-        const glm::dvec4 q = detail::exact_edge_intersection(plane, corners[std::size_t(e)], corners[std::size_t((e + 1) % 3)]);
+        const glm::dvec4 q =
+            detail::exact_edge_intersection(plane, corners[std::size_t(e)], corners[std::size_t((e + 1) % 3)]);
         if (detail::all_finite(q)) p = q;
     } else if (planes != 0) {
         int along = 0;
@@ -246,7 +247,8 @@ inline void clip_intersection(const ClipPlane& plane, int plane_index, const Cli
             const double size = std::max({std::abs(point.x), std::abs(point.y), std::abs(point.z), std::abs(point.w)});
             for (int j = 0; j < plane_index; ++j) {
                 const ClipPlane& e = volume.planes[std::size_t(j)];
-                const double scale = std::abs(e.normal.x) + std::abs(e.normal.y) + std::abs(e.normal.z) + std::abs(e.normal.w);
+                const double scale =
+                    std::abs(e.normal.x) + std::abs(e.normal.y) + std::abs(e.normal.z) + std::abs(e.normal.w);
                 if (e.distance(point) < -1e-9 * scale * size) return false;
             }
             return true;
@@ -260,7 +262,8 @@ inline void clip_intersection(const ClipPlane& plane, int plane_index, const Cli
             const float c1 = float(c.y), c2 = float(c.z);
             ClipVertex& o = out.vertices[k];
             o.colour = u.colour + c1 * (v.colour - u.colour) + c2 * (w.colour - u.colour);
-            o.eye_position = u.eye_position + c1 * (v.eye_position - u.eye_position) + c2 * (w.eye_position - u.eye_position);
+            o.eye_position =
+                u.eye_position + c1 * (v.eye_position - u.eye_position) + c2 * (w.eye_position - u.eye_position);
             o.eye_normal = u.eye_normal + c1 * (v.eye_normal - u.eye_normal) + c2 * (w.eye_normal - u.eye_normal);
         }
     }
@@ -272,8 +275,9 @@ inline void clip_intersection(const ClipPlane& plane, int plane_index, const Cli
         case 0: p.w = -plane.offset; break;  // w = min_clip_w
         case 1: p.z = -p.w; break;           // near: z = -w
         case 2: p.z = p.w; break;            // far: z = w
-        case 3: case 4: p.x = -plane.normal.w / plane.normal.x * p.w; break;  // x = left w, x = right w
-        default: p.y = -plane.normal.w / plane.normal.y * p.w; break;         // y = bottom w, y = top w
+        case 3:
+        case 4: p.x = -plane.normal.w / plane.normal.x * p.w; break;   // x = left w, x = right w
+        default: p.y = -plane.normal.w / plane.normal.y * p.w; break;  // y = bottom w, y = top w
     }
     out.vertices[k].position = glm::vec4(p);
     out.positions[k] = p;
@@ -290,7 +294,9 @@ inline void clip_intersection(const ClipPlane& plane, int plane_index, const Cli
 // 1/256 pixel grid), the snapped polygon covers only what rounding gave it.
 inline int projected_winding(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c) noexcept {
     detail::Expansion<16> d;
-    const auto term = [&](float u, float v, float w, double sign) { d.add_product(sign * double(u) * double(v), double(w)); };
+    const auto term = [&](float u, float v, float w, double sign) {
+        d.add_product(sign * double(u) * double(v), double(w));
+    };
     term(a.x, b.y, c.w, 1), term(a.x, b.w, c.y, -1), term(a.y, b.x, c.w, -1);
     term(a.y, b.w, c.x, 1), term(a.w, b.x, c.y, 1), term(a.w, b.y, c.x, -1);
     const double v = d.value();

@@ -26,10 +26,7 @@ namespace scanrast {
 // The row flip: memory holds rows top first, so window row y of a buffer
 // `height` rows high is memory row height - 1 - y. For scalar integers and
 // int32 lanes.
-template <class T>
-constexpr T memory_row(T height, T y) noexcept {
-    return height - detail::IntOps<T>::splat(1) - y;
-}
+template <class T> constexpr T memory_row(T height, T y) noexcept { return height - detail::IntOps<T>::splat(1) - y; }
 
 // The largest framebuffer width or height (as llvmpipe's largest surface).
 inline constexpr int max_framebuffer_size = 16384;
@@ -60,8 +57,7 @@ inline void validate_size(int width, int height, const char* what = "framebuffer
 }
 
 // A colour buffer of `Colour` pixels (Rgba8 or glm::vec4) and a float depth buffer.
-template <class Colour>
-class BasicFramebuffer {
+template <class Colour> class BasicFramebuffer {
 public:
     using colour_type = Colour;
 
@@ -113,8 +109,8 @@ private:
     detail::aligned_vector<float> depth_;
 };
 
-using Framebuffer = BasicFramebuffer<Rgba8>;         // RGBA8 colour
-using FramebufferF = BasicFramebuffer<glm::vec4>;    // RGBA32F colour
+using Framebuffer = BasicFramebuffer<Rgba8>;       // RGBA8 colour
+using FramebufferF = BasicFramebuffer<glm::vec4>;  // RGBA32F colour
 
 }  // namespace scanrast
 #endif  // SCANRAST_CXX20

@@ -58,8 +58,8 @@ inline Light directional_light(glm::vec3 towards_light, glm::vec3 colour) {
     return Light{.position = glm::vec4(towards_light, 0.0f), .diffuse = colour, .specular = colour};
 }
 
-inline Light spot_light(glm::vec3 position, glm::vec3 direction, float cutoff_degrees, float exponent,
-                        glm::vec3 colour, Attenuation k = {}) {
+inline Light spot_light(glm::vec3 position, glm::vec3 direction, float cutoff_degrees, float exponent, glm::vec3 colour,
+                        Attenuation k = {}) {
     return Light{.position = glm::vec4(position, 1.0f),
                  .diffuse = colour,
                  .specular = colour,

@@ -28,9 +28,7 @@ struct Material {
 // Throws scanrast::error naming the first bad field (NaN, infinity,
 // negative shininess).
 inline void validate(const Material& m, std::string_view where = "material") {
-    const auto fail = [&](const char* field) {
-        throw error(std::string(where) + "." + field + " is not finite");
-    };
+    const auto fail = [&](const char* field) { throw error(std::string(where) + "." + field + " is not finite"); };
     if (!detail::all_finite(m.ambient)) fail("ambient");
     if (!detail::all_finite(m.diffuse)) fail("diffuse");
     if (!detail::all_finite(m.specular)) fail("specular");
@@ -52,27 +50,18 @@ inline constexpr Material polished_silver{{0.23125f, 0.23125f, 0.23125f},
                                           {0.773911f, 0.773911f, 0.773911f},
                                           {0.0f, 0.0f, 0.0f},
                                           89.6f};
-inline constexpr Material black_plastic{{0.0f, 0.0f, 0.0f},
-                                        {0.01f, 0.01f, 0.01f},
-                                        {0.5f, 0.5f, 0.5f},
-                                        {0.0f, 0.0f, 0.0f},
-                                        32.0f};
+inline constexpr Material black_plastic{
+    {0.0f, 0.0f, 0.0f}, {0.01f, 0.01f, 0.01f}, {0.5f, 0.5f, 0.5f}, {0.0f, 0.0f, 0.0f}, 32.0f};
 // The rest of the table.
 inline constexpr Material bronze{{0.2125f, 0.1275f, 0.054f},
                                  {0.714f, 0.4284f, 0.18144f},
                                  {0.393548f, 0.271906f, 0.166721f},
                                  {0.0f, 0.0f, 0.0f},
                                  25.6f};
-inline constexpr Material polished_bronze{{0.25f, 0.148f, 0.06475f},
-                                          {0.4f, 0.2368f, 0.1036f},
-                                          {0.774597f, 0.458561f, 0.200621f},
-                                          {0.0f, 0.0f, 0.0f},
-                                          76.8f};
-inline constexpr Material chrome{{0.25f, 0.25f, 0.25f},
-                                 {0.4f, 0.4f, 0.4f},
-                                 {0.774597f, 0.774597f, 0.774597f},
-                                 {0.0f, 0.0f, 0.0f},
-                                 76.8f};
+inline constexpr Material polished_bronze{
+    {0.25f, 0.148f, 0.06475f}, {0.4f, 0.2368f, 0.1036f}, {0.774597f, 0.458561f, 0.200621f}, {0.0f, 0.0f, 0.0f}, 76.8f};
+inline constexpr Material chrome{
+    {0.25f, 0.25f, 0.25f}, {0.4f, 0.4f, 0.4f}, {0.774597f, 0.774597f, 0.774597f}, {0.0f, 0.0f, 0.0f}, 76.8f};
 inline constexpr Material copper{{0.19125f, 0.0735f, 0.0225f},
                                  {0.7038f, 0.27048f, 0.0828f},
                                  {0.256777f, 0.137622f, 0.086014f},
@@ -108,11 +97,8 @@ inline constexpr Material emerald{{0.0215f, 0.1745f, 0.0215f},
                                   {0.633f, 0.727811f, 0.633f},
                                   {0.0f, 0.0f, 0.0f},
                                   76.8f};
-inline constexpr Material jade{{0.135f, 0.2225f, 0.1575f},
-                               {0.54f, 0.89f, 0.63f},
-                               {0.316228f, 0.316228f, 0.316228f},
-                               {0.0f, 0.0f, 0.0f},
-                               12.8f};
+inline constexpr Material jade{
+    {0.135f, 0.2225f, 0.1575f}, {0.54f, 0.89f, 0.63f}, {0.316228f, 0.316228f, 0.316228f}, {0.0f, 0.0f, 0.0f}, 12.8f};
 inline constexpr Material obsidian{{0.05375f, 0.05f, 0.06625f},
                                    {0.18275f, 0.17f, 0.22525f},
                                    {0.332741f, 0.328634f, 0.346435f},
@@ -133,11 +119,8 @@ inline constexpr Material turquoise{{0.1f, 0.18725f, 0.1745f},
                                     {0.297254f, 0.30829f, 0.306678f},
                                     {0.0f, 0.0f, 0.0f},
                                     12.8f};
-inline constexpr Material black_rubber{{0.02f, 0.02f, 0.02f},
-                                       {0.01f, 0.01f, 0.01f},
-                                       {0.4f, 0.4f, 0.4f},
-                                       {0.0f, 0.0f, 0.0f},
-                                       10.0f};
+inline constexpr Material black_rubber{
+    {0.02f, 0.02f, 0.02f}, {0.01f, 0.01f, 0.01f}, {0.4f, 0.4f, 0.4f}, {0.0f, 0.0f, 0.0f}, 10.0f};
 
 struct Named {
     std::string_view name;

@@ -29,8 +29,7 @@ namespace scanrast {
 namespace detail {
 // Clip-space input on the path the options pick: the fast path takes the
 // default shader only (its fragment stage is built in); the reference any.
-template <class Colour, class Shader>
-bool clip_input_on_fast_path(const Options& o) {
+template <class Colour, class Shader> bool clip_input_on_fast_path(const Options& o) {
     if (o.path != Path::fast) return false;
     if constexpr (!std::is_same_v<Shader, InterpolatedColour>)
         throw error("a custom shader runs on Path::reference only (set Options::path)");
@@ -77,8 +76,7 @@ Stats draw_triangles(BasicFramebuffer<Colour>& fb, std::span<const ClipVertex> v
 // calling thread, its workers live until that thread exits). It draws into
 // RGBA8 framebuffers; float ones are drawn by the reference whatever
 // Options::path asks.
-template <class Colour>
-Stats draw(BasicFramebuffer<Colour>& fb, const Mesh& mesh, const Pipeline& p) {
+template <class Colour> Stats draw(BasicFramebuffer<Colour>& fb, const Mesh& mesh, const Pipeline& p) {
     if constexpr (std::is_same_v<Colour, Rgba8>)
         if (p.options.path == Path::fast) return fast::draw(fb, mesh, p);
     return detail::draw_reference(fb, mesh, p);

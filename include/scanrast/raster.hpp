@@ -84,8 +84,7 @@ inline bool row_span(const TriangleSetup& t, int py, Span& span) noexcept {
 }
 
 // Calls f(span) for every non-empty span of the triangle, bottom row first.
-template <class F>
-void for_each_span(const TriangleSetup& t, F&& f) {
+template <class F> void for_each_span(const TriangleSetup& t, F&& f) {
     Span s;
     for (int py = t.bounds.y0; py < t.bounds.y1; ++py)
         if (row_span(t, py, s)) f(s);
@@ -94,8 +93,7 @@ void for_each_span(const TriangleSetup& t, F&& f) {
 // The screen-space barycentric coordinates at the centre of pixel (px, py).
 inline std::array<double, 3> barycentrics(const TriangleSetup& t, int px, int py) noexcept {
     const double area = double(t.area);
-    return {double(t.edges[0](px, py)) / area, double(t.edges[1](px, py)) / area,
-            double(t.edges[2](px, py)) / area};
+    return {double(t.edges[0](px, py)) / area, double(t.edges[1](px, py)) / area, double(t.edges[2](px, py)) / area};
 }
 
 // Attribute weights: the barycentrics themselves (screen-linear) or
@@ -118,8 +116,7 @@ struct Fragment {
     glm::vec3 eye_normal{0.0f};       // interpolated eye-space normal (not renormalised)
 };
 
-template <class V>
-V interpolate(const std::array<double, 3>& w, const V& a, const V& b, const V& c) noexcept {
+template <class V> V interpolate(const std::array<double, 3>& w, const V& a, const V& b, const V& c) noexcept {
     using D = glm::vec<V::length(), double>;
     return V(w[0] * D(a) + w[1] * D(b) + w[2] * D(c));
 }
@@ -151,8 +148,8 @@ void shade_pixel(const TriangleSetup& t, const RasterState& state, Shader&& shad
     ++counts.passed;
     if (state.depth_test && state.depth_write) stored = f.depth;
     f.weights = attribute_weights(t, l, state.interpolation);
-    f.colour = state.shading == Shading::flat ? v[0].colour
-                                              : interpolate(f.weights, v[0].colour, v[1].colour, v[2].colour);
+    f.colour =
+        state.shading == Shading::flat ? v[0].colour : interpolate(f.weights, v[0].colour, v[1].colour, v[2].colour);
     f.eye_position = interpolate(f.weights, v[0].eye_position, v[1].eye_position, v[2].eye_position);
     f.eye_normal = interpolate(f.weights, v[0].eye_normal, v[1].eye_normal, v[2].eye_normal);
     store_colour(colour, shade(f));
@@ -198,21 +195,21 @@ inline SetupStatus setup_folded(const SetupInput* in, const std::int64_t* x, con
         const int a = fan.apex, b = (fan.apex + i) % n, c = (fan.apex + i + 1) % n;
         const std::int64_t area = signed_area2(x[a], y[a], x[b], y[b], x[c], y[c]);
         TriangleSetup& t = out.pieces[std::size_t(out.count)];
-        if (area == 0 || setup_triangle(in[a], in[b], in[c], viewport, scissor, CullMode::none, front, t) !=
-                             SetupStatus::visible)
+        if (area == 0 ||
+            setup_triangle(in[a], in[b], in[c], viewport, scissor, CullMode::none, front, t) != SetupStatus::visible)
             continue;
         out.winding[std::size_t(out.count)] = (area > 0) == (fan.winding > 0) ? 1 : -1;
-        out.bounds = out.count == 0 ? t.bounds
-                                    : PixelRect{std::min(out.bounds.x0, t.bounds.x0), std::min(out.bounds.y0, t.bounds.y0),
-                                                std::max(out.bounds.x1, t.bounds.x1), std::max(out.bounds.y1, t.bounds.y1)};
+        out.bounds = out.count == 0
+                         ? t.bounds
+                         : PixelRect{std::min(out.bounds.x0, t.bounds.x0), std::min(out.bounds.y0, t.bounds.y0),
+                                     std::max(out.bounds.x1, t.bounds.x1), std::max(out.bounds.y1, t.bounds.y1)};
         ++out.count;
     }
     return out.count > 0 ? SetupStatus::visible : SetupStatus::degenerate;
 }
 
 // Calls visit(piece, px, py) once for every pixel of `clip` the folded polygon covers.
-template <class Visit>
-void for_each_folded_pixel(const FoldedPolygon& f, const PixelRect& clip, Visit&& visit) {
+template <class Visit> void for_each_folded_pixel(const FoldedPolygon& f, const PixelRect& clip, Visit&& visit) {
     const auto inside = [](const TriangleSetup& t, int px, int py) {
         return t.edges[0].inside(px, py) && t.edges[1].inside(px, py) && t.edges[2].inside(px, py);
     };

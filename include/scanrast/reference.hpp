@@ -77,8 +77,9 @@ void draw_triangle(BasicFramebuffer<Colour>& fb, const TriangleContext& ctx, Cli
     };
     const std::uint32_t crossing = (oa | ob | oc) & clip_planes_mask;
     if (crossing == 0) {
-        const SetupStatus s = rasterize_piece({perspective_divide(a.position), &a}, {perspective_divide(b.position), &b},
-                                              {perspective_divide(c.position), &c});
+        const SetupStatus s =
+            rasterize_piece({perspective_divide(a.position), &a}, {perspective_divide(b.position), &b},
+                            {perspective_divide(c.position), &c});
         count_setup(stats, s);
         return;
     }
@@ -120,10 +121,8 @@ Stats draw_assembled(BasicFramebuffer<Colour>& fb, const TriangleContext& ctx, s
     return stats;
 }
 
-
 // A lit mesh through the whole reference pipeline.
-template <class Colour>
-Stats draw_reference(BasicFramebuffer<Colour>& fb, const Mesh& mesh, const Pipeline& p) {
+template <class Colour> Stats draw_reference(BasicFramebuffer<Colour>& fb, const Mesh& mesh, const Pipeline& p) {
     validate(mesh, p.lighting);
     validate(p);
     const TriangleContext ctx = triangle_context(p.options, fb.width(), fb.height());

@@ -107,8 +107,9 @@ inline Scene make_scene(std::string_view name) {
         const Material rows[3] = {materials::brass, materials::polished_silver, materials::black_plastic};
         for (int i = 0; i < 8; ++i)      // x = -3.5 + i, the outer loop
             for (int j = 0; j < 8; ++j)  // z = -3.5 + j
-                s.draws.push_back({0, rows[(i + j) % 3],
-                                   glm::translate(glm::mat4(1.0f), glm::vec3(-3.5f + float(i), 0.0f, -3.5f + float(j)))});
+                s.draws.push_back(
+                    {0, rows[(i + j) % 3],
+                     glm::translate(glm::mat4(1.0f), glm::vec3(-3.5f + float(i), 0.0f, -3.5f + float(j)))});
     } else {
         throw error("unknown scene '" + std::string(name) + "' (sphere, sphere-8lights, dense, fill, field)");
     }

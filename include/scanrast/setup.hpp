@@ -58,8 +58,7 @@ enum class FrontFace { ccw, cw };
 // the triangle is counter-clockwise in window coordinates (y up). For any
 // type with + - * (64-bit integers, int32 or double lanes); exact for
 // snapped coordinates in 64 bits.
-template <class T>
-constexpr T signed_area2(T x0, T y0, T x1, T y1, T x2, T y2) noexcept {
+template <class T> constexpr T signed_area2(T x0, T y0, T x1, T y1, T x2, T y2) noexcept {
     return (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
 }
 
@@ -69,12 +68,10 @@ constexpr T signed_area2(T x0, T y0, T x1, T y1, T x2, T y2) noexcept {
 // winds as FrontFace says; CullMode::back removes the others,
 // CullMode::front the front-facing ones. cull_keeps gives the triangles that
 // are kept (a zero area is neither ccw nor cw: never kept).
-template <class Mask>
-constexpr Mask front_facing(FrontFace front, Mask ccw, Mask cw) noexcept {
+template <class Mask> constexpr Mask front_facing(FrontFace front, Mask ccw, Mask cw) noexcept {
     return front == FrontFace::ccw ? ccw : cw;
 }
-template <class Mask>
-constexpr Mask cull_keeps(CullMode cull, FrontFace front, Mask ccw, Mask cw) noexcept {
+template <class Mask> constexpr Mask cull_keeps(CullMode cull, FrontFace front, Mask ccw, Mask cw) noexcept {
     return cull == CullMode::back    ? front_facing(front, ccw, cw)
            : cull == CullMode::front ? front_facing(front, cw, ccw)
                                      : Mask(ccw | cw);
@@ -174,11 +171,10 @@ inline float window_depth(float z_ndc) noexcept { return std::clamp(z_ndc * 0.5f
 // edge (the interior, E > 0, towards +x: dE/dx = -dy > 0) or a bottom edge
 // (horizontal, the interior towards +y: dx > 0) owns them. For scalar
 // integers and int32 lanes.
-template <class T>
-constexpr T fill_rule_bias(T dx, T dy) noexcept {
+template <class T> constexpr T fill_rule_bias(T dx, T dy) noexcept {
     using O = detail::IntOps<T>;
     const T zero = O::splat(0), minus_one = O::splat(-1);
-    const auto left = O::ge(minus_one, dy);  // dy < 0
+    const auto left = O::ge(minus_one, dy);                                                          // dy < 0
     const auto bottom = O::both(O::both(O::ge(dy, zero), O::ge(zero, dy)), O::ge(dx, O::splat(1)));  // dy == 0 < dx
     return O::select(O::either(left, bottom), zero, minus_one);
 }
@@ -221,22 +217,18 @@ inline PixelRect intersect(const PixelRect& a, const PixelRect& b) noexcept {
 // [min, max] of its vertices' coordinates (1/256 pixel, pixel centres at
 // multiples of 256), from (min + 255) >> 8 to (max >> 8) + 1 exclusive
 // (v >> 8 is floor(v / 256)). For scalar integers and int32 lanes.
-template <class T>
-constexpr T first_pixel(T min) noexcept {
+template <class T> constexpr T first_pixel(T min) noexcept {
     using O = detail::IntOps<T>;
     return O::template shr<subpixel_bits>(min + O::splat(std::int32_t(subpixel_one - 1)));
 }
-template <class T>
-constexpr T end_pixel(T max) noexcept {
+template <class T> constexpr T end_pixel(T max) noexcept {
     using O = detail::IntOps<T>;
     return O::template shr<subpixel_bits>(max) + O::splat(1);
 }
-template <class T>
-struct PixelBounds {
+template <class T> struct PixelBounds {
     T x0, y0, x1, y1;  // [x0, x1) x [y0, y1)
 };
-template <class T>
-constexpr PixelBounds<T> pixel_bounds(T xa, T ya, T xb, T yb, T xc, T yc) noexcept {
+template <class T> constexpr PixelBounds<T> pixel_bounds(T xa, T ya, T xb, T yb, T xc, T yc) noexcept {
     using O = detail::IntOps<T>;
     return {first_pixel(O::min(xa, O::min(xb, xc))), first_pixel(O::min(ya, O::min(yb, yc))),
             end_pixel(O::max(xa, O::max(xb, xc))), end_pixel(O::max(ya, O::max(yb, yc)))};
@@ -292,8 +284,7 @@ inline SnappedPolygon snap_polygon(const ClipPolygon& poly, const Viewport& view
 // piece(a, b, c) for each kept piece (apex, apex + k, apex + k + 1; vertex
 // indices into the polygon) returns that piece's SetupStatus. The polygon
 // is visible if any piece is, else culled if any piece is, else degenerate.
-template <class Piece>
-SetupStatus draw_fan(const Fan& fan, int count, Piece&& piece) {
+template <class Piece> SetupStatus draw_fan(const Fan& fan, int count, Piece&& piece) {
     bool any_visible = false, any_culled = false;
     for (int k = 1; k + 1 < count; ++k) {
         if (!(fan.keep & (1u << (k - 1)))) continue;

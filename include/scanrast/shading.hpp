@@ -22,7 +22,7 @@
 namespace scanrast {
 
 struct PhongShader {
-    LightingEnvironment environment{};  // lights in eye space, as for the vertex stage
+    LightingEnvironment environment{};   // lights in eye space, as for the vertex stage
     const Material* material = nullptr;  // must be set
 
     // The lit colour of one fragment. The interpolated normal is shorter than

@@ -42,9 +42,7 @@ struct Options {
     Interpolation interpolation = Interpolation::perspective;
     std::optional<Viewport> viewport;  // default: the whole framebuffer
 
-    RasterState raster_state() const noexcept {
-        return {depth_test, depth_func, depth_write, shading, interpolation};
-    }
+    RasterState raster_state() const noexcept { return {depth_test, depth_func, depth_write, shading, interpolation}; }
 };
 
 // What one draw did. triangles_in = dropped_non_finite + outside + culled +

@@ -51,11 +51,11 @@ scanrast::Mesh random_mesh(std::uint32_t seed, std::size_t n) {
         glm::vec3 p{inside(rng), inside(rng), inside(rng)};
         switch (rng() % 16) {
             case 0: p = {far(rng), far(rng), far(rng)}; break;
-            case 1: p.z = 3.0f; break;                                // on the eye plane: w = 0
-            case 2: p.z = 3.0f + std::abs(inside(rng)); break;        // behind the eye
+            case 1: p.z = 3.0f; break;                          // on the eye plane: w = 0
+            case 2: p.z = 3.0f + std::abs(inside(rng)); break;  // behind the eye
             case 3: p[rng() % 3] = nan; break;
             case 4: p[rng() % 3] = (rng() & 1) ? inf : -inf; break;
-            case 5: p.z = 3.0f - 0.1f + 1e-6f * unit(rng); break;     // at the near plane
+            case 5: p.z = 3.0f - 0.1f + 1e-6f * unit(rng); break;  // at the near plane
             default: break;
         }
         glm::vec3 nrm{unit(rng), unit(rng), unit(rng)};

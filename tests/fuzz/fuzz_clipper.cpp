@@ -43,8 +43,9 @@ void check_polygon(const scanrast::ClipVolume& vol, const scanrast::Viewport& vp
             const double n = std::abs(plane.normal.x) + std::abs(plane.normal.y) + std::abs(plane.normal.z) +
                              std::abs(plane.normal.w);
             const double d = plane.distance(p) / (n * max_abs(p));
-            fuzz::check(d >= -1e-6, "a clipped vertex is outside a plane",
-                        at + ": plane " + std::to_string(j) + ", relative distance " + fuzz::str(glm::dvec4(d, 0, 0, 0)));
+            fuzz::check(
+                d >= -1e-6, "a clipped vertex is outside a plane",
+                at + ": plane " + std::to_string(j) + ", relative distance " + fuzz::str(glm::dvec4(d, 0, 0, 0)));
         }
         // Setup's snap: the window position within the guard band, plus one pixel.
         const scanrast::NdcVertex ndc =
@@ -84,12 +85,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (ClipVertex& x : v) {
         const std::uint8_t kind = in.byte() % 4;
         for (int c = 0; c < 4; ++c)
-            x.position[c] = kind == 0 ? in.raw_finite() : kind == 1 ? in.nice(-3.0f, 3.0f) : in.scaled(kind == 2 ? 20 : 127);
+            x.position[c] = kind == 0   ? in.raw_finite()
+                            : kind == 1 ? in.nice(-3.0f, 3.0f)
+                                        : in.scaled(kind == 2 ? 20 : 127);
         x.colour = glm::vec4(in.nice(0, 1), in.nice(0, 1), in.nice(0, 1), 1.0f);
     }
     const ClipVertex t1[3] = {v[0], v[1], v[2]};
     const ClipVertex t2[3] = {v[1], v[0], v[3]};
-    const auto mask = [&](const ClipVertex (&t)[3]) {
+    const auto mask = [&](const ClipVertex(&t)[3]) {
         return (scanrast::outcode(vol, t[0].position) | scanrast::outcode(vol, t[1].position) |
                 scanrast::outcode(vol, t[2].position)) &
                scanrast::clip_planes_mask;

@@ -158,7 +158,9 @@ inline void check_stats(const scanrast::Stats& s, std::uint64_t triangles, const
 
 inline std::string stats_string(const scanrast::Stats& s) {
     char b[256];
-    std::snprintf(b, sizeof b, "in %llu dropped %llu outside %llu clipped %llu culled %llu degenerate %llu rasterized %llu shaded %llu passed %llu",
+    std::snprintf(b, sizeof b,
+                  "in %llu dropped %llu outside %llu clipped %llu culled %llu degenerate %llu rasterized %llu shaded "
+                  "%llu passed %llu",
                   (unsigned long long)s.triangles_in, (unsigned long long)s.dropped_non_finite,
                   (unsigned long long)s.outside, (unsigned long long)s.clipped, (unsigned long long)s.culled,
                   (unsigned long long)s.degenerate, (unsigned long long)s.rasterized,
@@ -167,8 +169,8 @@ inline std::string stats_string(const scanrast::Stats& s) {
 }
 
 inline bool same_stats(const scanrast::Stats& a, const scanrast::Stats& b, bool compare_passed = true) {
-    return a.triangles_in == b.triangles_in && a.dropped_non_finite == b.dropped_non_finite &&
-           a.outside == b.outside && a.clipped == b.clipped && a.culled == b.culled && a.degenerate == b.degenerate &&
+    return a.triangles_in == b.triangles_in && a.dropped_non_finite == b.dropped_non_finite && a.outside == b.outside &&
+           a.clipped == b.clipped && a.culled == b.culled && a.degenerate == b.degenerate &&
            a.rasterized == b.rasterized && a.fragments_shaded == b.fragments_shaded &&
            (!compare_passed || a.fragments_passed == b.fragments_passed);
 }
@@ -181,7 +183,8 @@ inline void check_drawn(const scanrast::Stats& s, std::uint64_t triangles, const
 }
 
 // The two paths counted alike (fragments passed only where compare_passed).
-inline void check_same_stats(const scanrast::Stats& reference, const scanrast::Stats& fast, bool compare_passed = true) {
+inline void check_same_stats(const scanrast::Stats& reference, const scanrast::Stats& fast,
+                             bool compare_passed = true) {
     check(same_stats(reference, fast, compare_passed), "the paths' Stats differ",
           "reference " + stats_string(reference) + "; fast " + stats_string(fast));
 }

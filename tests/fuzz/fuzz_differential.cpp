@@ -31,8 +31,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         case 0:  // a camera
             p.view = glm::lookAt(glm::vec3(in.nice(-4, 4), in.nice(-4, 4), in.nice(-4, 4)),
                                  glm::vec3(in.nice(-1, 1), in.nice(-1, 1), in.nice(-1, 1)), glm::vec3(0, 1, 0));
-            p.projection = glm::perspective(in.nice(0.1f, 3.0f), in.nice(0.2f, 5.0f), in.nice(0.001f, 1.0f),
-                                            in.nice(1.1f, 1e5f));
+            p.projection =
+                glm::perspective(in.nice(0.1f, 3.0f), in.nice(0.2f, 5.0f), in.nice(0.001f, 1.0f), in.nice(1.1f, 1e5f));
             break;
         case 1:  // any finite matrix
             for (int c = 0; c < 4; ++c)

@@ -48,7 +48,8 @@ glm::mat4 matrix(fuzz::Input& in, int which, bool& bad) {
             break;
         case 2:
             if (which == 2)
-                m = glm::perspective(in.nice(0.1f, 3.0f), in.nice(0.2f, 5.0f), in.nice(0.01f, 1.0f), in.nice(1.5f, 1e4f));
+                m = glm::perspective(in.nice(0.1f, 3.0f), in.nice(0.2f, 5.0f), in.nice(0.01f, 1.0f),
+                                     in.nice(1.5f, 1e4f));
             else if (which == 1)
                 m = glm::lookAt(glm::vec3(in.nice(-5, 5), in.nice(-5, 5), in.nice(-5, 5)), glm::vec3(0.0f),
                                 glm::vec3(0, 1, 0));
@@ -212,11 +213,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             fuzz::check(names_a_problem(what), "the error does not say what is wrong",
                         std::string(name) + ": '" + what + "', expected: " + problems[0]);
             const scanrast::Framebuffer untouched = target.make();
-            fuzz::check(std::equal(fb.colour_pixels().begin(), fb.colour_pixels().end(),
-                                   untouched.colour_pixels().begin()) &&
-                            std::equal(fb.depth_values().begin(), fb.depth_values().end(),
-                                       untouched.depth_values().begin()),
-                        "a draw that failed changed pixels", name);
+            fuzz::check(
+                std::equal(fb.colour_pixels().begin(), fb.colour_pixels().end(), untouched.colour_pixels().begin()) &&
+                    std::equal(fb.depth_values().begin(), fb.depth_values().end(), untouched.depth_values().begin()),
+                "a draw that failed changed pixels", name);
             continue;
         }
         fuzz::check(!threw, "good input was refused", std::string(name) + ": " + what);

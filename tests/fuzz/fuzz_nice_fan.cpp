@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     o.depth_test = false;
     o.shading = scanrast::Shading::gouraud;
     o.path = scanrast::Path::reference;  // the reference's custom shader below; draw_fast picks the fast path itself
-    const bool inside = !in.flag();  // every vertex inside the near and far planes, w > 0
+    const bool inside = !in.flag();      // every vertex inside the near and far planes, w > 0
 
     // The square: half size R, 1.0001 .. 1e5, log-uniform.
     const double R = std::pow(10.0, 0.0001 + 5.0 * double(in.u16()) / 65535.0);
@@ -114,8 +114,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const scanrast::Fan f = scanrast::fan_pieces(x, y, poly.count);
         drawn.emplace_back();
         for (int k = 0; k < poly.count; ++k) drawn.back().push_back({x[k], y[k]});
-        tiles = tiles && (poly.count < 3 || flat ||
-                          (f.winding > 0 && !f.folded && f.keep == (1u << (poly.count - 2)) - 1u));
+        tiles = tiles &&
+                (poly.count < 3 || flat || (f.winding > 0 && !f.folded && f.keep == (1u << (poly.count - 2)) - 1u));
     }
 
     scanrast::Framebuffer ref = target.make();
@@ -154,8 +154,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (int y = 0; y < target.height; ++y)
         for (int x = 0; x < target.width; ++x) {
             const int k = count[std::size_t(y) * std::size_t(target.width) + std::size_t(x)];
-            const std::string at = "(" + std::to_string(x) + ", " + std::to_string(y) + ") covered " +
-                                   std::to_string(k) + " times";
+            const std::string at =
+                "(" + std::to_string(x) + ", " + std::to_string(y) + ") covered " + std::to_string(k) + " times";
             if (!tiles) continue;
             const bool expected = !(inside && target.in_scissor(x, y)) ? k <= 1 : k == 1;
             if (expected) continue;

@@ -9,8 +9,7 @@
 #include <doctest/doctest.h>
 
 namespace doctest {
-template <>
-struct StringMaker<scanrast::Rgba8> {
+template <> struct StringMaker<scanrast::Rgba8> {
     static String convert(const scanrast::Rgba8& c) {
         return ("Rgba8{" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) + ", " +
                 std::to_string(c.a) + "}")

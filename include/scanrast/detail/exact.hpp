@@ -27,8 +27,7 @@ inline void two_product(double a, double b, double& p, double& e) noexcept {
 }
 
 // An exact sum of up to N doubles.
-template <std::size_t N>
-struct Expansion {
+template <std::size_t N> struct Expansion {
     std::array<double, N> terms{};
     std::size_t count = 0;
 

@@ -19,17 +19,14 @@ namespace scanrast::detail {
 // (setup.hpp, framebuffer.hpp) are written in: here for a scalar integer, in
 // fast/lanes.hpp for the fast path's int32 lanes, so that each rule is
 // written once. A mask is bool here, a lane mask there.
-template <class T>
-struct IntOps;
+template <class T> struct IntOps;
 
-template <std::integral T>
-struct IntOps<T> {
+template <std::integral T> struct IntOps<T> {
     using Mask = bool;
     static constexpr T splat(std::int32_t c) noexcept { return T(c); }
     static constexpr T min(T a, T b) noexcept { return b < a ? b : a; }
     static constexpr T max(T a, T b) noexcept { return b > a ? b : a; }
-    template <int S>
-    static constexpr T shr(T a) noexcept {  // floor(a / 2^S): C++20's >> is arithmetic
+    template <int S> static constexpr T shr(T a) noexcept {  // floor(a / 2^S): C++20's >> is arithmetic
         return T(a >> S);
     }
     static constexpr Mask ge(T a, T b) noexcept { return a >= b; }
@@ -42,12 +39,9 @@ struct IntOps<T> {
 inline float saturate(float x) noexcept { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; }
 
 inline glm::vec3 saturate(glm::vec3 c) noexcept { return {saturate(c.x), saturate(c.y), saturate(c.z)}; }
-inline glm::vec4 saturate(glm::vec4 c) noexcept {
-    return {saturate(c.x), saturate(c.y), saturate(c.z), saturate(c.w)};
-}
+inline glm::vec4 saturate(glm::vec4 c) noexcept { return {saturate(c.x), saturate(c.y), saturate(c.z), saturate(c.w)}; }
 
-template <int N, class T>
-bool all_finite(const glm::vec<N, T>& v) noexcept {
+template <int N, class T> bool all_finite(const glm::vec<N, T>& v) noexcept {
     for (int i = 0; i < N; ++i)
         if (!std::isfinite(v[i])) return false;
     return true;

@@ -106,8 +106,7 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
         const VertexArrays& s = kind == record_pool ? ch.pool : draw.vertices;
         float provoking[3];
         colour_of(s.v[rec.v[rec.flags >> 2 & 3u]], provoking);
-        if (!lit && rasterize_tiny(s.v[rec.v[0]], s.v[rec.v[1]], s.v[rec.v[2]], draw.raster,
-                                           provoking, bt, counts))
+        if (!lit && rasterize_tiny(s.v[rec.v[0]], s.v[rec.v[1]], s.v[rec.v[2]], draw.raster, provoking, bt, counts))
             continue;
         FastTriangle t;
         for (int k = 0; k < 3; ++k) {

@@ -28,7 +28,7 @@ namespace scanrast::fast {
 
 inline constexpr int band_shift = 5;
 inline constexpr int band_rows = 1 << band_shift;    // rows of one band: its colour and depth stay in L2
-inline constexpr std::size_t vertex_chunk = 1024;   // vertices a task lights at once (a multiple of every simd width)
+inline constexpr std::size_t vertex_chunk = 1024;    // vertices a task lights at once (a multiple of every simd width)
 inline constexpr std::size_t triangle_chunk = 8192;  // triangles per binning task
 inline constexpr std::size_t small_draw_vertices = 16384;  // a draw lit and binned by one task
 
@@ -123,22 +123,26 @@ private:
 
 struct TriChunk {
     const FastDraw* draw = nullptr;
-    std::size_t begin = 0, end = 0;  // triangles of draw
-    std::vector<TriRecord> records;                // clipped and folded triangles
-    std::vector<EntryList> bins;                   // per band
-    VertexArrays pool;                             // vertices made by clipping
-    std::vector<FoldedPolygon> folds;              // clipped polygons snapping folded (records with no source)
+    std::size_t begin = 0, end = 0;    // triangles of draw
+    std::vector<TriRecord> records;    // clipped and folded triangles
+    std::vector<EntryList> bins;       // per band
+    VertexArrays pool;                 // vertices made by clipping
+    std::vector<FoldedPolygon> folds;  // clipped polygons snapping folded (records with no source)
     Stats stats;
-    std::size_t bad_index = SIZE_MAX;              // position of the first index out of range, if any
+    std::size_t bad_index = SIZE_MAX;  // position of the first index out of range, if any
 };
 
 inline void push_vertex(VertexArrays& a, std::int64_t x, std::int64_t y, float z, float inv_w, const ClipVertex& c,
                         bool per_pixel) {
-    a.v.push_back({std::int32_t(x), std::int32_t(y), z, inv_w,
-                   {to_unorm16(c.colour.r), to_unorm16(c.colour.g), to_unorm16(c.colour.b)}, 0});
+    a.v.push_back({std::int32_t(x),
+                   std::int32_t(y),
+                   z,
+                   inv_w,
+                   {to_unorm16(c.colour.r), to_unorm16(c.colour.g), to_unorm16(c.colour.b)},
+                   0});
     if (per_pixel)
-        a.eye.push_back({c.eye_position.x, c.eye_position.y, c.eye_position.z, c.eye_normal.x, c.eye_normal.y,
-                         c.eye_normal.z});
+        a.eye.push_back(
+            {c.eye_position.x, c.eye_position.y, c.eye_position.z, c.eye_normal.x, c.eye_normal.y, c.eye_normal.z});
 }
 
 // Adds an entry to the bins of the bands its pixel rows [box.y0, box.y1) meet.
@@ -176,7 +180,8 @@ inline void bin_mesh_triangle(TriChunk& c, const PixelRect& scissor, const Pixel
     const PixelRect box = intersect(pixels, scissor);
     if (box.empty()) return;
     const int w = pixels.x1 - pixels.x0, h = pixels.y1 - pixels.y0;
-    const std::uint32_t size = w > 8 || h > 8 ? 0u : record_tiny | (w > 4 ? record_wide : 0u) | (h > 4 ? record_tall : 0u);
+    const std::uint32_t size =
+        w > 8 || h > 8 ? 0u : record_tiny | (w > 4 ? record_wide : 0u) | (h > 4 ? record_tall : 0u);
     add_entry(c, std::uint32_t(at) << 8 | record_mesh | (ccw ? 2u : 1u) << 2 | size, box, bands);
 }
 
@@ -198,8 +203,7 @@ inline SetupStatus bin_triangle(TriChunk& c, const PixelRect& scissor, const Ver
 
 // A triangle that crosses a clip plane: the reference clipper, its polygon
 // projected and snapped as setup does, the fan binned from the chunk's pool.
-inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[3], std::uint32_t crossing,
-                         int bands) {
+inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[3], std::uint32_t crossing, int bands) {
     const FastDraw& d = *c.draw;
     const VertexArrays& va = d.vertices;
     ClipVertex v[3];
@@ -233,7 +237,8 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
     }
     if (fan.folded) {  // drawn by winding number, exactly as the reference does (draw_triangle)
         FoldedPolygon f;
-        const SetupStatus s = setup_folded(sp.in.data(), sp.x, sp.y, poly.count, fan, vp, scissor, d.cull, d.front_face, f);
+        const SetupStatus s =
+            setup_folded(sp.in.data(), sp.x, sp.y, poly.count, fan, vp, scissor, d.cull, d.front_face, f);
         if (s == SetupStatus::visible && !f.bounds.empty()) {
             add_record(c, {{std::uint32_t(c.folds.size()), 0, 0}, record_folded}, f.bounds, bands);
             c.folds.push_back(f);
@@ -267,8 +272,8 @@ inline void bin_mesh_lanes(TriChunk& c, const PixelRect& scissor, simd::I x0, si
                         I::set1(std::int32_t(record_tiny)) | pick(four >= w, zero, I::set1(std::int32_t(record_wide))) |
                             pick(four >= h, zero, I::set1(std::int32_t(record_tall))),
                         zero);
-    alignas(64) static constexpr std::int32_t lane_bit[16] = {1 << 0, 1 << 1, 1 << 2,  1 << 3,  1 << 4,  1 << 5,
-                                                              1 << 6, 1 << 7, 1 << 8,  1 << 9,  1 << 10, 1 << 11,
+    alignas(64) static constexpr std::int32_t lane_bit[16] = {1 << 0,  1 << 1,  1 << 2,  1 << 3, 1 << 4,  1 << 5,
+                                                              1 << 6,  1 << 7,  1 << 8,  1 << 9, 1 << 10, 1 << 11,
                                                               1 << 12, 1 << 13, 1 << 14, 1 << 15};
     const M is_ccw = (I::set1(std::int32_t(ccw)) & I::load(lane_bit)) >= I::set1(1);
     const I slot = pick(is_ccw, I::set1(2 << 2), I::set1(1 << 2));  // the third vertex provoking
@@ -293,8 +298,8 @@ inline void bin_mesh_lanes(TriChunk& c, const PixelRect& scissor, simd::I x0, si
 // tested with the rasterizer's exact edge functions and fill rule, one
 // triangle per lane, in 32 bits: such a box means an extent below 5
 // pixels, so every product is below 2^22.
-inline std::uint32_t covers_no_pixel(simd::I xa, simd::I ya, simd::I xb, simd::I yb, simd::I xc, simd::I yc,
-                                     simd::I x0, simd::I y0, simd::I w, simd::I h) {
+inline std::uint32_t covers_no_pixel(simd::I xa, simd::I ya, simd::I xb, simd::I yb, simd::I xc, simd::I yc, simd::I x0,
+                                     simd::I y0, simd::I w, simd::I h) {
     using simd::I;
     using simd::M;
     const I zero = I::set1(0), four = I::set1(4);
@@ -377,27 +382,30 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
             I ia, ib, ic;
             simd::load_int3(reinterpret_cast<const std::int32_t*>(idx + 3 * t), ia, ib, ic);
             // Indices of 2^31 and above read as negative here.
-            const simd::M in_range = (ia >= zero) & ~(ia >= count) & (ib >= zero) & ~(ib >= count) & (ic >= zero) &
-                                     ~(ic >= count);
+            const simd::M in_range =
+                (ia >= zero) & ~(ia >= count) & (ib >= zero) & ~(ib >= count) & (ic >= zero) & ~(ic >= count);
             if (!in_range.all()) break;  // the rest one by one, which finds the index and stops
-            const I ka = (ia + ia.shl<1>()).shl<1>(), kb = (ib + ib.shl<1>()).shl<1>(), kc = (ic + ic.shl<1>()).shl<1>();
+            const I ka = (ia + ia.shl<1>()).shl<1>(), kb = (ib + ib.shl<1>()).shl<1>(),
+                    kc = (ic + ic.shl<1>()).shl<1>();
             alignas(64) std::int32_t x[3][N], y[3][N], box[4][N];
             I xa, xb, xc, ya, yb, yc;
-            simd::gather_pair(words, ka, xa, ya), simd::gather_pair(words, kb, xb, yb), simd::gather_pair(words, kc, xc, yc);
+            simd::gather_pair(words, ka, xa, ya), simd::gather_pair(words, kb, xb, yb),
+                simd::gather_pair(words, kc, xc, yc);
             xa.store(x[0]), xb.store(x[1]), xc.store(x[2]);
             ya.store(y[0]), yb.store(y[1]), yc.store(y[2]);
             // The outcodes (the high half of word 5) only when some vertex has one.
-            const I code = any_code == 0 ? zero
-                                         : (I::gather(words + 5, ka) | I::gather(words + 5, kb) | I::gather(words + 5, kc))
-                                               .shr<16>();
+            const I code =
+                any_code == 0
+                    ? zero
+                    : (I::gather(words + 5, ka) | I::gather(words + 5, kb) | I::gather(words + 5, kc)).shr<16>();
             const std::uint32_t special = (code >= I::set1(1)).bits();
             std::uint32_t pos = 0, neg = 0;
             // In 32-bit lanes when every difference is below 2^15 (the products
             // are then below 2^30), else in double lanes.
             const I dx1 = xb - xa, dy1 = yb - ya, dx2 = xc - xa, dy2 = yc - ya;
             const I lim = I::set1(32767), neg_lim = I::set1(-32767);
-            const simd::M small = (dx1 >= neg_lim) & (lim >= dx1) & (dy1 >= neg_lim) & (lim >= dy1) &
-                                  (dx2 >= neg_lim) & (lim >= dx2) & (dy2 >= neg_lim) & (lim >= dy2);
+            const simd::M small = (dx1 >= neg_lim) & (lim >= dx1) & (dy1 >= neg_lim) & (lim >= dy1) & (dx2 >= neg_lim) &
+                                  (lim >= dx2) & (dy2 >= neg_lim) & (lim >= dy2);
             if (small.all()) {
                 const I area = signed_area2(xa, ya, xb, yb, xc, yc);
                 pos = (area >= I::set1(1)).bits();
@@ -433,8 +441,8 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
                 if (special >> k & 1u)
                     one(t + std::size_t(k));  // its indices are in range
                 else
-                    bin_mesh_triangle(c, scissor, {box[0][k], box[1][k], box[2][k], box[3][k]}, t + std::size_t(k) - c.begin,
-                                      (pos >> k & 1u) != 0, bands);
+                    bin_mesh_triangle(c, scissor, {box[0][k], box[1][k], box[2][k], box[3][k]},
+                                      t + std::size_t(k) - c.begin, (pos >> k & 1u) != 0, bands);
             }
         }
     }

@@ -98,7 +98,8 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
     const __m512i ramp = I::ramp().v;
     for (int t = 0; t < group.n; ++t) {
         const auto m = __mmask16(mask_of[t]);
-        _mm512_storeu_si512(list + count, _mm512_maskz_compress_epi32(m, _mm512_or_si512(ramp, _mm512_set1_epi32(t << 4))));
+        _mm512_storeu_si512(list + count,
+                            _mm512_maskz_compress_epi32(m, _mm512_or_si512(ramp, _mm512_set1_epi32(t << 4))));
         count += std::popcount(unsigned(m));
     }
     if (count == 0) return;
@@ -107,7 +108,8 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
     const I area = signed_area2(x[0], y[0], x[1], y[1], x[2], y[2]);
     const __m512d ones = _mm512_set1_pd(1.0);
     const F inv_area{_mm512_insertf32x8(
-        _mm512_castps256_ps512(_mm512_cvtpd_ps(_mm512_div_pd(ones, _mm512_cvtepi32_pd(_mm512_castsi512_si256(area.v))))),
+        _mm512_castps256_ps512(
+            _mm512_cvtpd_ps(_mm512_div_pd(ones, _mm512_cvtepi32_pd(_mm512_castsi512_si256(area.v))))),
         _mm512_cvtpd_ps(_mm512_div_pd(ones, _mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(area.v, 1)))), 1)};
     const bool flat = s.shading == Shading::flat, perspective = s.interpolation == Interpolation::perspective;
     const ColourPlanes<F> planes = colour_planes(z, q, r, g, b, perspective);
@@ -115,7 +117,7 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
     if (flat) {
         const I slot = I::load(reinterpret_cast<const std::int32_t*>(group.slot));
         const M second = (slot >= px1) & ~(slot >= I::set1(2)), third = slot >= I::set1(2);
-        const auto pick = [&](const F (&v)[3]) { return simd::select(third, v[2], simd::select(second, v[1], v[0])); };
+        const auto pick = [&](const F(&v)[3]) { return simd::select(third, v[2], simd::select(second, v[1], v[0])); };
         flat_rgb[0] = pick(r), flat_rgb[1] = pick(g), flat_rgb[2] = pick(b);
     }
     // The fragments, 16 at a time.
@@ -124,7 +126,8 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
         const M valid = M::first(count - f);
         const __m512i fv = _mm512_loadu_si512(list + f);
         const __m512i t = _mm512_srli_epi32(fv, 4);
-        const I lx{_mm512_and_si512(fv, _mm512_set1_epi32(3))}, ly{_mm512_and_si512(_mm512_srli_epi32(fv, 2), _mm512_set1_epi32(3))};
+        const I lx{_mm512_and_si512(fv, _mm512_set1_epi32(3))},
+            ly{_mm512_and_si512(_mm512_srli_epi32(fv, 2), _mm512_set1_epi32(3))};
         const auto of_i = [&](I v) { return I{_mm512_permutexvar_epi32(t, v.v)}; };
         const auto of_f = [&](F v) { return F{_mm512_permutexvar_ps(t, v.v)}; };
         const I e1 = of_i(edges.at[1]) + of_i(edges.step_x[1]) * lx + of_i(edges.step_y[1]) * ly;

@@ -81,8 +81,7 @@ inline constexpr int double_width = width > 1 ? width / 2 : 1;
 // p + row * stride, worked out on integers. A row beyond the buffer has
 // every lane masked: its masked move touches no memory (masked lanes do
 // not fault), and no pointer arithmetic leaves the buffer.
-template <class T>
-SCANRAST_ROWS_INLINE T* row_address(T* p, std::ptrdiff_t stride, int row) {
+template <class T> SCANRAST_ROWS_INLINE T* row_address(T* p, std::ptrdiff_t stride, int row) {
     return reinterpret_cast<T*>(reinterpret_cast<std::uintptr_t>(p) +
                                 std::uintptr_t(row * stride * std::ptrdiff_t(sizeof(T))));
 }
@@ -195,14 +194,14 @@ SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
 #if defined(__AVX512BW__)
     // Within each 128-bit lane: bytes r0-3 b0-3 g0-3 a0-3, then reordered by pixel.
     const __m512i rb = _mm512_packs_epi32(r.v, b.v), ga = _mm512_packs_epi32(g.v, _mm512_set1_epi32(255));
-    const __m512i order =
-        _mm512_broadcast_i32x4(_mm_setr_epi8(0, 8, 4, 12, 1, 9, 5, 13, 2, 10, 6, 14, 3, 11, 7, 15));
+    const __m512i order = _mm512_broadcast_i32x4(_mm_setr_epi8(0, 8, 4, 12, 1, 9, 5, 13, 2, 10, 6, 14, 3, 11, 7, 15));
     return {_mm512_shuffle_epi8(_mm512_packus_epi16(rb, ga), order)};
 #else
     const __m512i lo = _mm512_setzero_si512(), hi = _mm512_set1_epi32(255);
     const auto sat = [&](__m512i c) { return _mm512_min_epi32(_mm512_max_epi32(c, lo), hi); };
-    return {_mm512_or_si512(_mm512_or_si512(sat(r.v), _mm512_slli_epi32(sat(g.v), 8)),
-                            _mm512_or_si512(_mm512_slli_epi32(sat(b.v), 16), _mm512_set1_epi32(std::int32_t(0xff000000u))))};
+    return {_mm512_or_si512(
+        _mm512_or_si512(sat(r.v), _mm512_slli_epi32(sat(g.v), 8)),
+        _mm512_or_si512(_mm512_slli_epi32(sat(b.v), 16), _mm512_set1_epi32(std::int32_t(0xff000000u))))};
 #endif
 }
 // `width` records of eight 32-bit values, two per vector: pairs[p] holds
@@ -322,8 +321,8 @@ struct M {
     bool any() const { return bits() != 0; }
     bool all() const { return bits() == 0xff; }
     static M first(int n) {
-        return {_mm256_castsi256_ps(
-            _mm256_cmpgt_epi32(_mm256_set1_epi32(n), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)))};
+        return {
+            _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(n), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)))};
     }
     __m256i as_int() const { return _mm256_castps_si256(m); }
     __m128i low() const { return _mm256_castsi256_si128(as_int()); }  // lanes 0-3, 4-7
@@ -339,7 +338,8 @@ struct F {
     // Lanes in rows of 4: lane i is p[(i / 4) * stride + i % 4] (see row_address).
     SCANRAST_ROWS_INLINE static F load_rows(const float* p, std::ptrdiff_t stride, M m) {
         const __m128 lo = _mm_maskload_ps(p, m.low());
-        return {_mm256_insertf128_ps(_mm256_castps128_ps256(lo), _mm_maskload_ps(row_address(p, stride, 1), m.high()), 1)};
+        return {
+            _mm256_insertf128_ps(_mm256_castps128_ps256(lo), _mm_maskload_ps(row_address(p, stride, 1), m.high()), 1)};
     }
     SCANRAST_ROWS_INLINE void store_rows(float* p, std::ptrdiff_t stride, M m) const {
         _mm_maskstore_ps(p, m.low(), _mm256_castps256_ps128(v));
@@ -374,7 +374,8 @@ struct I {
     void store(std::uint32_t* p, M m) const { _mm256_maskstore_epi32(reinterpret_cast<int*>(p), m.as_int(), v); }
     SCANRAST_ROWS_INLINE void store_rows(std::uint32_t* p, std::ptrdiff_t stride, M m) const {  // as F::store_rows
         _mm_maskstore_epi32(reinterpret_cast<int*>(p), m.low(), _mm256_castsi256_si128(v));
-        _mm_maskstore_epi32(reinterpret_cast<int*>(row_address(p, stride, 1)), m.high(), _mm256_extracti128_si256(v, 1));
+        _mm_maskstore_epi32(reinterpret_cast<int*>(row_address(p, stride, 1)), m.high(),
+                            _mm256_extracti128_si256(v, 1));
     }
     static I ramp() { return {_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)}; }
     static I gather(const std::int32_t* base, I index) { return {_mm256_i32gather_epi32(base, index.v, 4)}; }
@@ -399,8 +400,8 @@ inline F as_float(I a) { return {_mm256_castsi256_ps(a.v)}; }
 SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
     // Within each 128-bit lane: bytes r0-3 b0-3 g0-3 a0-3, then reordered by pixel.
     const __m256i rb = _mm256_packs_epi32(r.v, b.v), ga = _mm256_packs_epi32(g.v, _mm256_set1_epi32(255));
-    const __m256i order = _mm256_setr_epi8(0, 8, 4, 12, 1, 9, 5, 13, 2, 10, 6, 14, 3, 11, 7, 15, 0, 8, 4, 12, 1, 9,
-                                           5, 13, 2, 10, 6, 14, 3, 11, 7, 15);
+    const __m256i order = _mm256_setr_epi8(0, 8, 4, 12, 1, 9, 5, 13, 2, 10, 6, 14, 3, 11, 7, 15, 0, 8, 4, 12, 1, 9, 5,
+                                           13, 2, 10, 6, 14, 3, 11, 7, 15);
     return {_mm256_shuffle_epi8(_mm256_packus_epi16(rb, ga), order)};
 }
 // `width` records of eight 32-bit values: record i holds lane i of rows[0..7].
@@ -431,13 +432,19 @@ struct D {
         return {_mm256_cvtepi32_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)))};
     }
     void store_float(float* p) const { _mm_storeu_ps(p, _mm256_cvtpd_ps(v)); }
-    void store_rounded(std::int32_t* p) const { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm256_cvtpd_epi32(v)); }
+    void store_rounded(std::int32_t* p) const {
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm256_cvtpd_epi32(v));
+    }
     friend D operator+(D a, D b) { return {_mm256_add_pd(a.v, b.v)}; }
     friend D operator-(D a, D b) { return {_mm256_sub_pd(a.v, b.v)}; }
     friend D operator*(D a, D b) { return {_mm256_mul_pd(a.v, b.v)}; }
     friend D operator-(D a) { return {_mm256_sub_pd(_mm256_setzero_pd(), a.v)}; }
-    friend std::uint32_t operator<(D a, D b) { return std::uint32_t(_mm256_movemask_pd(_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ))); }
-    friend std::uint32_t operator>(D a, D b) { return std::uint32_t(_mm256_movemask_pd(_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ))); }
+    friend std::uint32_t operator<(D a, D b) {
+        return std::uint32_t(_mm256_movemask_pd(_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)));
+    }
+    friend std::uint32_t operator>(D a, D b) {
+        return std::uint32_t(_mm256_movemask_pd(_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ)));
+    }
 };
 inline D min(D a, D b) { return {_mm256_min_pd(a.v, b.v)}; }
 inline D max(D a, D b) { return {_mm256_max_pd(a.v, b.v)}; }
@@ -569,11 +576,15 @@ inline F as_float(I a) { return {_mm_castsi128_ps(a.v)}; }
 struct D {
     __m128d v;
     static D set1(double x) { return {_mm_set1_pd(x)}; }
-    static D load_float(const float* p) { return {_mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))))}; }
+    static D load_float(const float* p) {
+        return {_mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))))};
+    }
     static D load_int(const std::int32_t* p) {
         return {_mm_cvtepi32_pd(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)))};
     }
-    void store_float(float* p) const { _mm_storel_epi64(reinterpret_cast<__m128i*>(p), _mm_castps_si128(_mm_cvtpd_ps(v))); }
+    void store_float(float* p) const {
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(p), _mm_castps_si128(_mm_cvtpd_ps(v)));
+    }
     void store_rounded(std::int32_t* p) const { _mm_storel_epi64(reinterpret_cast<__m128i*>(p), _mm_cvtpd_epi32(v)); }
     friend D operator+(D a, D b) { return {_mm_add_pd(a.v, b.v)}; }
     friend D operator-(D a, D b) { return {_mm_sub_pd(a.v, b.v)}; }
@@ -840,17 +851,13 @@ namespace scanrast::detail {
 
 // The shared rules' integer operations for int32 lanes (see IntOps in
 // detail/numeric.hpp), lane by lane as for a scalar.
-template <>
-struct IntOps<fast::simd::I> {
+template <> struct IntOps<fast::simd::I> {
     using I = fast::simd::I;
     using Mask = fast::simd::M;
     static I splat(std::int32_t c) noexcept { return I::set1(c); }
     static I min(I a, I b) noexcept { return fast::simd::min(a, b); }
     static I max(I a, I b) noexcept { return fast::simd::max(a, b); }
-    template <int S>
-    static I shr(I a) noexcept {
-        return a.template shr<S>();
-    }
+    template <int S> static I shr(I a) noexcept { return a.template shr<S>(); }
     static Mask ge(I a, I b) noexcept { return a >= b; }
     static Mask both(Mask a, Mask b) noexcept { return a & b; }
     static Mask either(Mask a, Mask b) noexcept { return a | b; }

@@ -51,45 +51,44 @@ struct BandTarget {
 // Largest vertex extent (in 1/256 pixel) for the int32 bounding-box path.
 inline constexpr std::int64_t small_triangle_extent = 64 * subpixel_one;
 
-template <DepthFunc Func>
-inline simd::M depth_pass(simd::F incoming, simd::F stored) {
+template <DepthFunc Func> inline simd::M depth_pass(simd::F incoming, simd::F stored) {
     using simd::M;
-    if constexpr (Func == DepthFunc::less) return incoming < stored;
-    else if constexpr (Func == DepthFunc::lequal) return incoming <= stored;
-    else if constexpr (Func == DepthFunc::equal) return incoming == stored;
-    else if constexpr (Func == DepthFunc::greater) return incoming > stored;
-    else if constexpr (Func == DepthFunc::gequal) return incoming >= stored;
-    else if constexpr (Func == DepthFunc::notequal) return incoming != stored;
-    else if constexpr (Func == DepthFunc::never) return incoming != incoming & (incoming == incoming);
-    else return incoming == incoming | (incoming != incoming);
+    if constexpr (Func == DepthFunc::less)
+        return incoming < stored;
+    else if constexpr (Func == DepthFunc::lequal)
+        return incoming <= stored;
+    else if constexpr (Func == DepthFunc::equal)
+        return incoming == stored;
+    else if constexpr (Func == DepthFunc::greater)
+        return incoming > stored;
+    else if constexpr (Func == DepthFunc::gequal)
+        return incoming >= stored;
+    else if constexpr (Func == DepthFunc::notequal)
+        return incoming != stored;
+    else if constexpr (Func == DepthFunc::never)
+        return incoming != incoming & (incoming == incoming);
+    else
+        return incoming == incoming | (incoming != incoming);
 }
 
 // An attribute as a plane over the barycentrics l1, l2 (of vertices 1 and
 // 2): a = a0 + l1 (a1 - a0) + l2 (a2 - a0). For float, double or float lanes.
-template <class T>
-struct Plane {
-    T base, d1, d2;
-};
+template <class T> struct Plane { T base, d1, d2; };
 // Inlined as the span loops' helpers are (SCANRAST_LANE_INLINE): a call
 // would return the planes through memory, per tile of a tiny triangle.
-template <class T>
-SCANRAST_LANE_INLINE constexpr Plane<T> plane_of(T a0, T a1, T a2) noexcept {
+template <class T> SCANRAST_LANE_INLINE constexpr Plane<T> plane_of(T a0, T a1, T a2) noexcept {
     return {a0, a1 - a0, a2 - a0};
 }
 // The plane of a x q: perspective-correct interpolation interpolates each
 // attribute times q (q = 1/w) and q itself, and divides.
-template <class T>
-SCANRAST_LANE_INLINE constexpr Plane<T> numerator_plane(const T (&a)[3], const T (&q)[3]) noexcept {
+template <class T> SCANRAST_LANE_INLINE constexpr Plane<T> numerator_plane(const T (&a)[3], const T (&q)[3]) noexcept {
     return plane_of(a[0] * q[0], a[1] * q[1], a[2] * q[2]);
 }
 
 // The planes every fast rasterizer interpolates: window depth z, q, and the
 // colour's: numerator planes when `perspective` (a pixel's colour is then
 // its numerators over its q), else the colour's own planes (q unused).
-template <class T>
-struct ColourPlanes {
-    Plane<T> z, q, r, g, b;
-};
+template <class T> struct ColourPlanes { Plane<T> z, q, r, g, b; };
 template <class T>
 SCANRAST_LANE_INLINE constexpr ColourPlanes<T> colour_planes(const T (&z)[3], const T (&q)[3], const T (&r)[3],
                                                              const T (&g)[3], const T (&b)[3],
@@ -225,8 +224,8 @@ SCANRAST_LANE_INLINE simd::I tile_coverage(const LaneEdges& e, simd::I w, simd::
         I e0 = row[0], e1 = row[1], e2 = row[2];
         for (int px = 0; px < 4; ++px) {
             const M cover = rows & (w >= I::set1(px + 1)) & ((e0 | e1 | e2) >= zero);
-            masks = masks | simd::as_int(simd::select(cover, simd::as_float(I::set1(1 << (4 * py + px))),
-                                                      simd::as_float(zero)));
+            masks = masks | simd::as_int(
+                                simd::select(cover, simd::as_float(I::set1(1 << (4 * py + px))), simd::as_float(zero)));
             e0 = e0 + e.step_x[0], e1 = e1 + e.step_x[1], e2 = e2 + e.step_x[2];
         }
         for (int i = 0; i < 3; ++i) row[i] = row[i] + e.step_y[i];
@@ -265,8 +264,8 @@ SCANRAST_LANE_INLINE void tiny_tile(const PackedVertex& v0, const PackedVertex& 
     using simd::I;
     using simd::M;
     const I lx = I::ramp() & I::set1(tile_width - 1), ly = I::ramp().shr<2>();
-    const M cover = (I::set1(w - 1) >= lx) & (I::set1(h - 1) >= ly) & (e[0] >= threshold[0]) &
-                    (e[1] >= threshold[1]) & (e[2] >= threshold[2]);
+    const M cover = (I::set1(w - 1) >= lx) & (I::set1(h - 1) >= ly) & (e[0] >= threshold[0]) & (e[1] >= threshold[1]) &
+                    (e[2] >= threshold[2]);
     if (!cover.any()) return;
     // The barycentrics and planes as LanePlanes and colour_lanes have them.
     const std::int64_t area = signed_area2<std::int64_t>(v0.x, v0.y, v1.x, v1.y, v2.x, v2.y);
@@ -420,7 +419,8 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
             counts.passed += unsigned(std::popcount(pass.bits()));
             I rgba = flat_rgba;
             if (!flat) {
-                F r = simd::fmadd(k, step[2], at[2]), g = simd::fmadd(k, step[3], at[3]), b = simd::fmadd(k, step[4], at[4]);
+                F r = simd::fmadd(k, step[2], at[2]), g = simd::fmadd(k, step[3], at[3]),
+                  b = simd::fmadd(k, step[4], at[4]);
                 if (divide) {
                     const F inv_q = simd::rcp(simd::fmadd(k, step[1], at[1]));
                     r = r * inv_q, g = g * inv_q, b = b * inv_q;
@@ -447,10 +447,12 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
     }
     const std::int64_t area = e[0](0, 0) + e[1](0, 0) + e[2](0, 0);
     // Not std::minmax of a list: in a large translation unit GCC calls it out of line.
-    const std::int64_t xmin = std::min(t.x[0], std::min(t.x[1], t.x[2])), xmax = std::max(t.x[0], std::max(t.x[1], t.x[2]));
-    const std::int64_t ymin = std::min(t.y[0], std::min(t.y[1], t.y[2])), ymax = std::max(t.y[0], std::max(t.y[1], t.y[2]));
-    const PixelRect box =
-        intersect({int(first_pixel(xmin)), int(first_pixel(ymin)), int(end_pixel(xmax)), int(end_pixel(ymax))}, bt.clip);
+    const std::int64_t xmin = std::min(t.x[0], std::min(t.x[1], t.x[2])),
+                       xmax = std::max(t.x[0], std::max(t.x[1], t.x[2]));
+    const std::int64_t ymin = std::min(t.y[0], std::min(t.y[1], t.y[2])),
+                       ymax = std::max(t.y[0], std::max(t.y[1], t.y[2]));
+    const PixelRect box = intersect(
+        {int(first_pixel(xmin)), int(first_pixel(ymin)), int(end_pixel(xmax)), int(end_pixel(ymax))}, bt.clip);
     if (box.empty()) return counts;
     if (xmax - xmin <= small_triangle_extent && ymax - ymin <= small_triangle_extent) {
         // Every edge value inside the box fits in int32: test pixels in lanes.
@@ -477,7 +479,8 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
             I e0 = I::set1(row0[0] + step_y[0] * dy) + lane_x[0];
             I e1 = I::set1(row0[1] + step_y[1] * dy) + lane_x[1];
             I e2 = I::set1(row0[2] + step_y[2] * dy) + lane_x[2];
-            for (int x = box.x0; x < box.x1; x += N, e0 = e0 + vector_x[0], e1 = e1 + vector_x[1], e2 = e2 + vector_x[2]) {
+            for (int x = box.x0; x < box.x1;
+                 x += N, e0 = e0 + vector_x[0], e1 = e1 + vector_x[1], e2 = e2 + vector_x[2]) {
                 const M cover = ((e0 | e1 | e2) >= zero) & M::first(box.x1 - x);
                 if (!cover.any()) continue;
                 // Undo the bias for the barycentrics: E = (E + bias) - bias.
@@ -504,7 +507,8 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
         for (int x = span.x0; x < span.x1; x += N) {
             const F k = F::ramp() + F::set1(float(x - span.x0));
             const M cover = M::first(span.x1 - x);
-            shade_lanes<Func>(bt, p, s, x, row, cover, simd::fmadd(k, step1, l1_0), simd::fmadd(k, step2, l2_0), counts);
+            shade_lanes<Func>(bt, p, s, x, row, cover, simd::fmadd(k, step1, l1_0), simd::fmadd(k, step2, l2_0),
+                              counts);
         }
     });
     return counts;
@@ -513,8 +517,7 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
 // Calls f(std::integral_constant<DepthFunc, func>{}) for the state's depth
 // function (always when the test is off): each depth function gets its own
 // instance of the inner loops, with the comparison fixed.
-template <class Fn>
-SCANRAST_LANE_INLINE decltype(auto) with_depth_func(const RasterState& s, Fn&& f) {
+template <class Fn> SCANRAST_LANE_INLINE decltype(auto) with_depth_func(const RasterState& s, Fn&& f) {
     using D = DepthFunc;
     switch (s.depth_test ? s.depth_func : D::always) {
         case D::never: return f(std::integral_constant<D, D::never>{});
@@ -531,14 +534,14 @@ SCANRAST_LANE_INLINE decltype(auto) with_depth_func(const RasterState& s, Fn&& f
 
 inline bool rasterize_tiny(const PackedVertex& v0, const PackedVertex& v1, const PackedVertex& v2, const RasterState& s,
                            const float provoking[3], const BandTarget& bt, ShadeCounts& counts) {
-    return with_depth_func(s, [&](auto func) {
-        return rasterize_tiny<decltype(func)::value>(v0, v1, v2, s, provoking, bt, counts);
-    });
+    return with_depth_func(
+        s, [&](auto func) { return rasterize_tiny<decltype(func)::value>(v0, v1, v2, s, provoking, bt, counts); });
 }
 
 inline ShadeCounts rasterize_band(const FastTriangle& t, const RasterState& s, const float provoking[3],
                                   const BandTarget& bt, const VertexUniforms* lit) {
-    return with_depth_func(s, [&](auto func) { return rasterize_band_impl<decltype(func)::value>(t, s, provoking, bt, lit); });
+    return with_depth_func(
+        s, [&](auto func) { return rasterize_band_impl<decltype(func)::value>(t, s, provoking, bt, lit); });
 }
 
 }  // namespace scanrast::fast

@@ -259,8 +259,9 @@ private:
 
     void check_options(const Options& o) const {
         if (o.path == Path::reference)
-            throw error("Renderer draws on Path::fast only, but Options::path is Path::reference "
-                        "(draw it with scanrast::draw)");
+            throw error(
+                "Renderer draws on Path::fast only, but Options::path is Path::reference "
+                "(draw it with scanrast::draw)");
         if (o.threads < 0 || fast::thread_count(o.threads) != threads())
             throw error("Options::threads is " + std::to_string(o.threads) + " but this Renderer has " +
                         std::to_string(threads()) +
@@ -348,8 +349,9 @@ inline Stats draw_clip(Framebuffer& fb, std::span<const ClipVertex> vertices, st
     for (const ClipVertex& v : vertices)
         if (!(v.colour.r >= 0.0f && v.colour.r <= 1.0f && v.colour.g >= 0.0f && v.colour.g <= 1.0f &&
               v.colour.b >= 0.0f && v.colour.b <= 1.0f && v.colour.a == 1.0f))
-            throw error("Path::fast takes vertex colours in [0, 1] with alpha 1; set Options::path to "
-                        "Path::reference for others");
+            throw error(
+                "Path::fast takes vertex colours in [0, 1] with alpha 1; set Options::path to "
+                "Path::reference for others");
     if (vertices.size() > UINT32_MAX)
         throw error("vertex count " + std::to_string(vertices.size()) + " is over 2^32 - 1");
     Renderer& r = thread_renderer(o.threads);

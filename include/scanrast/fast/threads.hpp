@@ -57,8 +57,7 @@ public:
 
     int size() const noexcept { return int(workers_.size()) + 1; }
 
-    template <class F>
-    void parallel_for(std::size_t n, F&& f) {
+    template <class F> void parallel_for(std::size_t n, F&& f) {
         if (n == 0) return;
         if (workers_.empty() || n == 1) {
             for (std::size_t i = 0; i < n; ++i) f(i);
@@ -89,8 +88,7 @@ public:
 private:
     // Spins for at most spin_time (not at all when spinning is off) until
     // done() holds; returns done().
-    template <class Done>
-    bool spin_until(Done done) const {
+    template <class Done> bool spin_until(Done done) const {
         const auto until = std::chrono::steady_clock::now() + spin_time;
         while (spin_ && !done() && std::chrono::steady_clock::now() < until)
             for (int k = 0; k < 64; ++k) spin_pause();

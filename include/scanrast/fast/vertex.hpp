@@ -34,10 +34,10 @@ namespace scanrast::fast {
 // cores memory is what both wait for. Colour as 16-bit fractions
 // (unorm16, 65535 = 1) is 256 times finer than the 8-bit output.
 struct PackedVertex {
-    std::int32_t x, y;          // 16.8 fixed window position (valid where the outcode has no clip bit)
-    float z, inv_w;             // window depth, 1 / w
-    std::uint16_t colour[3];    // r, g, b in [0, 1] as unorm16
-    std::uint16_t code;         // outcode
+    std::int32_t x, y;        // 16.8 fixed window position (valid where the outcode has no clip bit)
+    float z, inv_w;           // window depth, 1 / w
+    std::uint16_t colour[3];  // r, g, b in [0, 1] as unorm16
+    std::uint16_t code;       // outcode
 };
 static_assert(sizeof(PackedVertex) == 24 && alignof(PackedVertex) == 4);
 static_assert(outcode_non_finite < (1u << 16));
@@ -94,8 +94,7 @@ inline std::vector<PreparedLight> prepare_lights(const Material& m, const std::v
         t.directional = light.is_directional();
         t.spot = !t.directional && light.is_spot();
         t.position = glm::vec3(light.position);
-        if (t.directional)
-            t.direction = glm::length(t.position) > 0.0f ? glm::normalize(t.position) : glm::vec3(0.0f);
+        if (t.directional) t.direction = glm::length(t.position) > 0.0f ? glm::normalize(t.position) : glm::vec3(0.0f);
         if (t.spot) {
             t.axis = glm::normalize(light.spot_direction);
             t.cos_cutoff = std::cos(glm::radians(light.spot_cutoff));
@@ -121,7 +120,7 @@ struct VertexUniforms {
     LightingModel model = LightingModel::opengl;
     Material material;
     glm::vec3 global_ambient{0.2f};
-    std::vector<Light> lights;       // eye space
+    std::vector<Light> lights;                   // eye space
     std::vector<PreparedLight> lights_prepared;  // prepare_lights(material, lights): what illuminate reads
 };
 
@@ -153,9 +152,12 @@ inline V3 unit_or_zero(const V3& v) {
     return s * inv;
 }
 inline V3 transform(const glm::mat4& m, const V3& p) {  // the point m p, w = 1 (float, not exact)
-    return {simd::fmadd(F::set1(m[0][0]), p.x, simd::fmadd(F::set1(m[1][0]), p.y, simd::fmadd(F::set1(m[2][0]), p.z, F::set1(m[3][0])))),
-            simd::fmadd(F::set1(m[0][1]), p.x, simd::fmadd(F::set1(m[1][1]), p.y, simd::fmadd(F::set1(m[2][1]), p.z, F::set1(m[3][1])))),
-            simd::fmadd(F::set1(m[0][2]), p.x, simd::fmadd(F::set1(m[1][2]), p.y, simd::fmadd(F::set1(m[2][2]), p.z, F::set1(m[3][2]))))};
+    return {simd::fmadd(F::set1(m[0][0]), p.x,
+                        simd::fmadd(F::set1(m[1][0]), p.y, simd::fmadd(F::set1(m[2][0]), p.z, F::set1(m[3][0])))),
+            simd::fmadd(F::set1(m[0][1]), p.x,
+                        simd::fmadd(F::set1(m[1][1]), p.y, simd::fmadd(F::set1(m[2][1]), p.z, F::set1(m[3][1])))),
+            simd::fmadd(F::set1(m[0][2]), p.x,
+                        simd::fmadd(F::set1(m[1][2]), p.y, simd::fmadd(F::set1(m[2][2]), p.z, F::set1(m[3][2]))))};
 }
 inline V3 transform(const glm::mat3& m, const V3& n) {
     return {simd::fmadd(F::set1(m[0][0]), n.x, simd::fmadd(F::set1(m[1][0]), n.y, F::set1(m[2][0]) * n.z)),
@@ -164,8 +166,7 @@ inline V3 transform(const glm::mat3& m, const V3& n) {
 }
 
 // unit_or_zero of K vectors; where all are ordinary, K rsqrts side by side.
-template <std::size_t K>
-inline void unit_or_zero(V3 (&v)[K]) {
+template <std::size_t K> inline void unit_or_zero(V3 (&v)[K]) {
     F len2[K];
     bool ordinary = true;
     for (std::size_t j = 0; j < K; ++j) {
@@ -224,8 +225,9 @@ inline void illuminate(const VertexUniforms& u, const V3 (&p)[K], const V3 (&n)[
                 for (std::size_t j = 0; j < K; ++j) {
                     const F cos_angle = zero - dot(l[j], splat(light.axis));
                     const M inside = cos_angle >= F::set1(light.cos_cutoff);
-                    k[j] = k[j] * simd::select(inside, simd::pow(simd::max(cos_angle, zero), F::set1(light.spot_exponent)),
-                                               zero);
+                    k[j] =
+                        k[j] *
+                        simd::select(inside, simd::pow(simd::max(cos_angle, zero), F::set1(light.spot_exponent)), zero);
                 }
             }
         }
@@ -316,8 +318,12 @@ inline std::uint32_t vertex_stage_lanes(const Mesh* mesh, const ClipVertex* clip
         const I r = simd::round_to_int(F::load(b.rs) * k), g = simd::round_to_int(F::load(b.gs) * k);
         const I bl = simd::round_to_int(F::load(b.bs) * k);
         const I code = I::load(reinterpret_cast<const std::int32_t*>(b.code));
-        const F rows[6] = {simd::as_float(I::load(b.xs)), simd::as_float(I::load(b.ys)), F::load(b.zs), F::load(b.iws),
-                           simd::as_float((r & low16) | g.shl<16>()), simd::as_float((bl & low16) | code.shl<16>())};
+        const F rows[6] = {simd::as_float(I::load(b.xs)),
+                           simd::as_float(I::load(b.ys)),
+                           F::load(b.zs),
+                           F::load(b.iws),
+                           simd::as_float((r & low16) | g.shl<16>()),
+                           simd::as_float((bl & low16) | code.shl<16>())};
         simd::store_records6(rows, out.v.data() + b.base);
     };
     const auto light_waiting = [&] {
@@ -399,10 +405,15 @@ inline std::uint32_t vertex_stage_lanes(const Mesh* mesh, const ClipVertex* clip
             const D x = D::load_float(cx + h), y = D::load_float(cy + h), z = D::load_float(cz + h),
                     wd = D::load_float(cw + h);
             const ClipVolume& cv = u.volume;
-            const std::uint32_t bits[11] = {wd < D::set1(min_clip_w), z < -wd, z > wd,
-                                            x < D::set1(cv.left) * wd, x > D::set1(cv.right) * wd,
-                                            y < D::set1(cv.bottom) * wd, y > D::set1(cv.top) * wd,
-                                            x < -wd, x > wd, y < -wd, y > wd};
+            const std::uint32_t bits[11] = {wd < D::set1(min_clip_w),
+                                            z<-wd, z>
+                                                wd,
+                                            x<D::set1(cv.left) * wd, x> D::set1(cv.right) * wd,
+                                            y<D::set1(cv.bottom) * wd, y> D::set1(cv.top) * wd,
+                                            x<-wd, x>
+                                                wd,
+                                            y<-wd, y>
+                                                wd};
             std::uint32_t outside = 0;
             for (const std::uint32_t plane : bits) outside |= plane;
             if (outside == 0) {  // the common case: every lane inside every plane
@@ -426,7 +437,8 @@ inline std::uint32_t vertex_stage_lanes(const Mesh* mesh, const ClipVertex* clip
         // Colour.
         if (!clip_input && u.lighting) {
             const lanes::V3 p = lanes::transform(u.model_view, {F::load(px), F::load(py), F::load(pz)});
-            const lanes::V3 nrm = lanes::unit_or_zero(lanes::transform(u.normal, {F::load(nx), F::load(ny), F::load(nz)}));
+            const lanes::V3 nrm =
+                lanes::unit_or_zero(lanes::transform(u.normal, {F::load(nx), F::load(ny), F::load(nz)}));
             if (u.per_pixel) {
                 alignas(64) float e[6][N];
                 p.x.store(e[0]), p.y.store(e[1]), p.z.store(e[2]);

@@ -33,8 +33,7 @@ inline OIIO::TypeDesc oiio_type(const glm::vec4*) { return OIIO::TypeDesc::FLOAT
 // Writes the colour buffer, top row first, 4 channels, to `path`. 8-bit
 // buffers are stored as they are; float buffers keep float precision where
 // the format has it and are converted by OIIO where it has not.
-template <class Colour>
-void write_image(const std::string& path, const BasicFramebuffer<Colour>& fb) {
+template <class Colour> void write_image(const std::string& path, const BasicFramebuffer<Colour>& fb) {
     auto out = OIIO::ImageOutput::create(path);
     if (!out) throw image_error("cannot write an image to " + path + ": " + OIIO::geterror());
     const OIIO::TypeDesc type = detail::oiio_type(static_cast<const Colour*>(nullptr));

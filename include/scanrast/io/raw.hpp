@@ -42,9 +42,7 @@ inline RawTriangles parse_raw_triangles(std::istream& in, const std::string& sou
     bool have_size = false;
     std::string line;
     int line_no = 0;
-    const auto fail = [&](const std::string& why) {
-        throw error(source + ":" + std::to_string(line_no) + ": " + why);
-    };
+    const auto fail = [&](const std::string& why) { throw error(source + ":" + std::to_string(line_no) + ": " + why); };
     while (std::getline(in, line)) {
         ++line_no;
         const std::size_t first = line.find_first_not_of(" \t\r");
@@ -90,8 +88,7 @@ inline RawTriangles read_raw_triangles(const std::string& path) {
 }
 
 // Writes the depth buffer as raw float32, little-endian, bottom row first.
-template <class Colour>
-void write_depth_f32(const std::string& path, const BasicFramebuffer<Colour>& fb) {
+template <class Colour> void write_depth_f32(const std::string& path, const BasicFramebuffer<Colour>& fb) {
     std::ofstream out(path, std::ios::binary);
     if (!out) throw error("cannot write " + path);
     for (int y = 0; y < fb.height(); ++y)
@@ -112,8 +109,8 @@ inline std::vector<float> read_depth_f32(const std::string& path, int width, int
     std::vector<float> d(std::size_t(width) * std::size_t(height));
     for (float& v : d) {
         unsigned char b[4];
-        if (!in.read(reinterpret_cast<char*>(b), 4)) throw error(path + " is shorter than " + std::to_string(width) +
-                                                                 "x" + std::to_string(height) + " floats");
+        if (!in.read(reinterpret_cast<char*>(b), 4))
+            throw error(path + " is shorter than " + std::to_string(width) + "x" + std::to_string(height) + " floats");
         v = std::bit_cast<float>(std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 |
                                  std::uint32_t(b[3]) << 24);
     }
@@ -122,8 +119,7 @@ inline std::vector<float> read_depth_f32(const std::string& path, int width, int
 
 // Renders raw triangles as the raw command does: no lighting, no culling,
 // depth LESS, cleared to black (alpha 1) and depth 1; colours clamped.
-template <class Colour>
-Stats render_raw(const RawTriangles& raw, BasicFramebuffer<Colour>& fb) {
+template <class Colour> Stats render_raw(const RawTriangles& raw, BasicFramebuffer<Colour>& fb) {
     fb.clear({0.0f, 0.0f, 0.0f, 1.0f}, 1.0f);
     Options o;
     o.cull = CullMode::none;
