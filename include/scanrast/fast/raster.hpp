@@ -235,6 +235,30 @@ SCANRAST_LANE_INLINE simd::I tile_coverage(const LaneEdges& e, simd::I w, simd::
 
 // Shades the lanes whose first pixel is x of row `row` (memory row), side
 // by side, given coverage `cover` and barycentrics l1, l2.
+// Masked moves of a lane vector of a row. `whole`: every lane lies in the row
+// (the inside of a span), so with AVX2 the vector is read and written whole,
+// a masked store becoming a blend with what is there and a plain store:
+// AVX2's masked stores (vmaskmov) take tens of cycles on AMD's cores (fill
+// ran 2.3x faster). AVX-512's masked stores are as fast as plain ones; SSE2's
+// (fast/lanes.hpp) already store a whole vector whole, and gained nothing.
+inline constexpr bool blend_whole_vectors = simd::width == 8;
+
+SCANRAST_LANE_INLINE simd::F load_lanes(const float* p, simd::M m, bool whole) {
+    return whole ? simd::F::load(p) : simd::F::load(p, m);
+}
+// `there`: what p holds (load_lanes), where whole.
+SCANRAST_LANE_INLINE void store_lanes(float* p, simd::F v, simd::M m, bool whole, simd::F there) {
+    if (whole)
+        simd::select(m, v, there).store(p);
+    else
+        v.store(p, m);
+}
+SCANRAST_LANE_INLINE void store_lanes(std::uint32_t* p, simd::I v, simd::M m, bool whole) {
+    if (!whole) return v.store(p, m);
+    auto* q = reinterpret_cast<std::int32_t*>(p);
+    (m.all() ? v : simd::as_int(simd::select(m, simd::as_float(v), simd::as_float(simd::I::load(q))))).store(q);
+}
+
 template <DepthFunc Func>
 SCANRAST_LANE_INLINE void shade_lanes(const BandTarget& bt, const LanePlanes& p, const RasterState& s, int x, int row,
                                       simd::M cover, simd::F l1, simd::F l2, ShadeCounts& counts) {
@@ -243,14 +267,16 @@ SCANRAST_LANE_INLINE void shade_lanes(const BandTarget& bt, const LanePlanes& p,
     const std::size_t at = std::size_t(row) * std::size_t(bt.width) + std::size_t(x);
     const F z = depth_lanes(p, l1, l2);
     counts.fragments += unsigned(std::popcount(cover.bits()));
+    const bool whole = blend_whole_vectors && cover.all();
     M pass = cover;
     if (s.depth_test) {
-        pass = pass & depth_pass<Func>(z, F::load(bt.depth + at, cover));
+        const F stored = load_lanes(bt.depth + at, cover, whole);
+        pass = pass & depth_pass<Func>(z, stored);
         if (!pass.any()) return;
-        if (s.depth_write) z.store(bt.depth + at, pass);
+        if (s.depth_write) store_lanes(bt.depth + at, z, pass, whole, stored);
     }
     counts.passed += unsigned(std::popcount(pass.bits()));
-    colour_lanes(p, l1, l2).store(bt.colour + at, pass);
+    store_lanes(bt.colour + at, colour_lanes(p, l1, l2), pass, whole);
 }
 
 // One tile of rasterize_tiny: pixels x.. x + tile_width - 1 of rows y..
@@ -409,12 +435,14 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
         F k = F::ramp() - F::set1(float(lead));  // each lane's distance from the span's first pixel
         M cover = M::first(span.x1 - span.x0 + lead) & ~M::first(lead);
         for (int x = span.x0 - lead; x < span.x1; x += N, k = k + lanes, cover = M::first(span.x1 - x)) {
+            const bool whole = blend_whole_vectors && cover.all();
             M pass = cover;
             if (depth_test) {
                 const F z = simd::clamp01(simd::fmadd(k, step[0], at[0]));
-                pass = pass & depth_pass<Func>(z, F::load(depth + x, cover));
+                const F stored = load_lanes(depth + x, cover, whole);
+                pass = pass & depth_pass<Func>(z, stored);
                 if (!pass.any()) continue;
-                if (depth_write) z.store(depth + x, pass);
+                if (depth_write) store_lanes(depth + x, z, pass, whole, stored);
             }
             counts.passed += unsigned(std::popcount(pass.bits()));
             I rgba = flat_rgba;
@@ -427,7 +455,7 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
                 }
                 rgba = simd::pack_rgba8(simd::round_to_int(r), simd::round_to_int(g), simd::round_to_int(b));
             }
-            rgba.store(colour + x, pass);
+            store_lanes(colour + x, rgba, pass, whole);
         }
     });
 }
