@@ -18,24 +18,14 @@
 
 #include <scanrast/scanrast.hpp>
 
+#include "support/stats.hpp"
+
 namespace {
 
 using scanrast::ClipVertex;
 using scanrast::Framebuffer;
 using scanrast::Options;
 using scanrast::Stats;
-
-void check_stats_equal(const Stats& a, const Stats& b) {
-    CHECK(a.triangles_in == b.triangles_in);
-    CHECK(a.dropped_non_finite == b.dropped_non_finite);
-    CHECK(a.outside == b.outside);
-    CHECK(a.clipped == b.clipped);
-    CHECK(a.culled == b.culled);
-    CHECK(a.degenerate == b.degenerate);
-    CHECK(a.rasterized == b.rasterized);
-    CHECK(a.fragments_shaded == b.fragments_shaded);
-    CHECK(a.fragments_passed == b.fragments_passed);
-}
 
 // Coverage (a depth written below the clear value 1) identical, colour
 // within 1/255, depth within 1e-6.
@@ -75,13 +65,13 @@ Stats check_list(const std::vector<ClipVertex>& v, Options o, int width = 67, in
         f.threads = threads;
         Framebuffer fast(width, height);
         fast.clear({0, 0, 0, 1}, 1.0f);
-        check_stats_equal(scanrast::draw_triangles(fast, std::span<const ClipVertex>(v), f), rs);
+        test_support::check_same_stats(scanrast::draw_triangles(fast, std::span<const ClipVertex>(v), f), rs);
         check_images(fast, ref);
         Framebuffer fast_indexed(width, height);
         fast_indexed.clear({0, 0, 0, 1}, 1.0f);
-        check_stats_equal(scanrast::draw_indexed(fast_indexed, std::span<const ClipVertex>(v),
-                                                 std::span<const std::uint32_t>(idx), f),
-                          ris);
+        test_support::check_same_stats(scanrast::draw_indexed(fast_indexed, std::span<const ClipVertex>(v),
+                                                              std::span<const std::uint32_t>(idx), f),
+                                       ris);
         check_images(fast_indexed, ref_indexed);
     }
     return rs;
@@ -203,7 +193,7 @@ TEST_CASE("clip-space input: a large draw (lit chunk by chunk) matches the refer
         fast.clear({0, 0, 0, 1}, 1.0f);
         const Stats fs =
             scanrast::draw_indexed(fast, std::span<const ClipVertex>(grid), std::span<const std::uint32_t>(idx), f);
-        check_stats_equal(fs, rs);
+        test_support::check_same_stats(fs, rs);
         check_images(fast, ref);
     }
 }

@@ -8,6 +8,7 @@
 #include "support/check.hpp"
 #include "support/images.hpp"
 #include "support/random.hpp"
+#include "support/stats.hpp"
 
 #include <scanrast/scanrast.hpp>
 
@@ -27,6 +28,8 @@
 #include <vector>
 
 namespace {
+
+using test_support::partition_holds;
 
 using scanrast::ClipVertex;
 using scanrast::CullMode;
@@ -57,10 +60,6 @@ ClipVertex cv(float x, float y, float z, float w, glm::vec4 colour = glm::vec4(1
 // draw() runs on the reference or the fast path; both must behave alike.
 constexpr Path paths[] = {Path::reference, Path::fast};
 std::string path_name(Path p) { return p == Path::reference ? "reference path" : "fast path"; }
-
-bool partition_holds(const Stats& s) {
-    return s.triangles_in == s.dropped_non_finite + s.outside + s.culled + s.degenerate + s.rasterized;
-}
 
 // A framebuffer that is not uniform, so that a change anywhere shows. Its
 // depths (0.85 .. 0.95) are behind everything the tests draw into it.
@@ -628,13 +627,6 @@ bool finite(const glm::vec4& p) {
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w);
 }
 
-bool same_stats(const Stats& a, const Stats& b) {
-    return a.triangles_in == b.triangles_in && a.dropped_non_finite == b.dropped_non_finite && a.outside == b.outside &&
-           a.clipped == b.clipped && a.culled == b.culled && a.degenerate == b.degenerate &&
-           a.rasterized == b.rasterized && a.fragments_shaded == b.fragments_shaded &&
-           a.fragments_passed == b.fragments_passed;
-}
-
 // Stats of one draw under the three cull modes (no depth test, so fragment
 // counts add up), with the checks that relate them.
 void check_cull_modes(const std::function<Stats(CullMode)>& draw_with, std::uint64_t triangles,
@@ -776,7 +768,7 @@ TEST_CASE("per triangle: the Stats partition on random meshes through draw()") {
         // The fast path's coverage and classification are the reference's.
         for (int mode = 0; mode < 3; ++mode) {
             CAPTURE(mode);
-            CHECK(same_stats(by_path[0][mode], by_path[1][mode]));
+            CHECK(by_path[0][mode] == by_path[1][mode]);
         }
     }
 }
@@ -824,7 +816,7 @@ TEST_CASE("per triangle: the Stats of the sphere scene") {
         }
     }
     // Every path and thread count classifies and covers the same.
-    for (const Stats& s : all) CHECK(same_stats(s, all.front()));
+    for (const Stats& s : all) CHECK(s == all.front());
 }
 
 // ---------------------------------------------------------------------------

@@ -20,6 +20,7 @@
 #include <doctest/doctest.h>
 
 #include "support/random.hpp"
+#include "support/stats.hpp"
 
 #include <scanrast/scanrast.hpp>
 
@@ -183,13 +184,6 @@ Result draw(const Case& c, Path path) {
     return r;
 }
 
-bool same_stats(const Stats& a, const Stats& b) {
-    return a.triangles_in == b.triangles_in && a.dropped_non_finite == b.dropped_non_finite && a.outside == b.outside &&
-           a.clipped == b.clipped && a.culled == b.culled && a.degenerate == b.degenerate &&
-           a.rasterized == b.rasterized && a.fragments_shaded == b.fragments_shaded &&
-           a.fragments_passed == b.fragments_passed;
-}
-
 }  // namespace
 
 TEST_CASE("property: random tilings cover every pixel exactly once, identically on both paths") {
@@ -218,7 +212,7 @@ TEST_CASE("property: random tilings cover every pixel exactly once, identically 
                     canary += !(a == clear) + !(b == clear);
             }
         const bool ok = ref.stats.fragments_shaded == pixels && fast.stats.fragments_shaded == pixels &&
-                        unwritten == 0 && canary == 0 && differ == 0 && same_stats(ref.stats, fast.stats) &&
+                        unwritten == 0 && canary == 0 && differ == 0 && ref.stats == fast.stats &&
                         ref.stats.dropped_non_finite == 0 &&
                         ref.stats.outside + ref.stats.degenerate + ref.stats.rasterized == ref.stats.triangles_in;
         if (!ok) {
@@ -231,7 +225,7 @@ TEST_CASE("property: random tilings cover every pixel exactly once, identically 
             CHECK(unwritten == 0);
             CHECK(canary == 0);
             CHECK(differ == 0);
-            CHECK(same_stats(ref.stats, fast.stats));
+            CHECK(ref.stats == fast.stats);
         }
         triangles += c.mesh.triangle_count();
         clipped += ref.stats.clipped;

@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include "support/images.hpp"
+#include "support/stats.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -42,18 +43,6 @@ Comparison compare(const Framebuffer& fast, const Framebuffer& ref) {
     return c;
 }
 
-void check_stats_equal(const scanrast::Stats& a, const scanrast::Stats& b) {
-    CHECK(a.triangles_in == b.triangles_in);
-    CHECK(a.dropped_non_finite == b.dropped_non_finite);
-    CHECK(a.outside == b.outside);
-    CHECK(a.clipped == b.clipped);
-    CHECK(a.culled == b.culled);
-    CHECK(a.degenerate == b.degenerate);
-    CHECK(a.rasterized == b.rasterized);
-    CHECK(a.fragments_shaded == b.fragments_shaded);
-    CHECK(a.fragments_passed == b.fragments_passed);
-}
-
 // Draws m with p into two framebuffers cleared alike, on the fast path and
 // the reference: the same statistics, depth within 1e-6 and colour within
 // 1/255 at every pixel. Returns the reference's statistics (and the fast
@@ -67,7 +56,7 @@ scanrast::Stats check_fast_matches_reference(const scanrast::Mesh& m, const scan
     pr.options.path = scanrast::Path::reference;
     const scanrast::Stats rs = scanrast::draw(ref, m, pr);
     const scanrast::Stats fs = scanrast::draw(fast, m, p);
-    check_stats_equal(fs, rs);
+    test_support::check_same_stats(fs, rs);
     int colour_mismatches = 0, depth_mismatches = 0;
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
@@ -99,7 +88,7 @@ TEST_CASE("every standard scene: the fast path matches the reference") {
             CHECK(c.coverage_mismatches == 0);
             CHECK(c.colour_mismatches == 0);
             CHECK(c.depth_mismatches == 0);
-            check_stats_equal(fs, rs);
+            test_support::check_same_stats(fs, rs);
             if (name == "dense" || name == "fill") break;  // the phong run of these adds little
         }
     }
@@ -327,7 +316,7 @@ TEST_CASE("per-pixel Phong in lanes matches the reference's per-fragment lightin
                 scene.eye = {0.85f, 0.0f, 0.85f};  // 0.095 from the sphere at (0.5, 0, 0.5): the near plane cuts it
             const scanrast::Stats rs = scanrast::render(scene, ref, model, ro);
             const scanrast::Stats fs = scanrast::render(scene, fast, model, fo);
-            check_stats_equal(fs, rs);
+            test_support::check_same_stats(fs, rs);
             const Comparison c = compare(fast, ref);
             CHECK(c.covered > 1000);
             CHECK(c.coverage_mismatches == 0);

@@ -19,6 +19,7 @@
 
 #include "support/images.hpp"
 #include "support/random.hpp"
+#include "support/stats.hpp"
 
 #include <scanrast/io/raw.hpp>
 #include <scanrast/scanrast.hpp>
@@ -38,6 +39,8 @@
 #include <vector>
 
 namespace {
+
+using test_support::partition_holds;
 
 using scanrast::ClipVertex;
 using scanrast::CullMode;
@@ -167,10 +170,6 @@ Drawn draw_list(const Frame& fr, const std::vector<ClipVertex>& tris, Options o,
         if (s.fragments_shaded != changed) ++d.overlapping;
     }
     return d;
-}
-
-bool partition_holds(const Stats& s) {
-    return s.triangles_in == s.dropped_non_finite + s.outside + s.culled + s.degenerate + s.rasterized;
 }
 
 // The checks every draw must pass, whatever its input.

@@ -58,6 +58,8 @@ struct Stats {
     std::uint64_t fragments_shaded = 0;  // covered pixels
     std::uint64_t fragments_passed = 0;  // of those, passing the depth test
 
+    bool operator==(const Stats&) const = default;
+
     Stats& operator+=(const Stats& o) noexcept {
         triangles_in += o.triangles_in;
         dropped_non_finite += o.dropped_non_finite;
