@@ -152,15 +152,18 @@ TEST_CASE("Framebuffer: pixel (x, y) in window coordinates is memory row H - 1 -
 
 TEST_CASE("Framebuffer: every size from 1 to max_framebuffer_size; any other throws scanrast::error") {
     const int max = scanrast::max_framebuffer_size;
-    for (const auto& [w, h] : {std::pair{1, 1}, std::pair{max, 1}, std::pair{1, max}, std::pair{3, 2}}) {
+    // Sizes as pairs, not structured bindings: clang 14 cannot capture those in CAPTURE's lambda.
+    for (const std::pair<int, int>& s : {std::pair{1, 1}, std::pair{max, 1}, std::pair{1, max}, std::pair{3, 2}}) {
+        const int w = s.first, h = s.second;
         CAPTURE(w);
         CAPTURE(h);
         CHECK_NOTHROW(Framebuffer(w, h));
         CHECK_NOTHROW(scanrast::validate_size(w, h));
     }
-    for (const auto& [w, h] :
+    for (const std::pair<int, int>& s :
          {std::pair{0, 1}, std::pair{1, 0}, std::pair{-1, 5}, std::pair{max + 1, 1}, std::pair{1, max + 1},
           std::pair{std::numeric_limits<int>::min(), 1}, std::pair{1, std::numeric_limits<int>::max()}}) {
+        const int w = s.first, h = s.second;
         const std::string size = std::to_string(w) + "x" + std::to_string(h);
         CAPTURE(size);
         CHECK_THROWS_WITH_AS(Framebuffer(w, h), doctest::Contains(("framebuffer size " + size).c_str()),

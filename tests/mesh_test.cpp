@@ -69,7 +69,9 @@ TEST_CASE("validate_structure: index count, normal and colour counts; not the in
 }
 
 TEST_CASE("uv_sphere: (stacks + 1)(slices + 1) vertices on the sphere, 2 stacks slices triangles") {
-    for (const auto& [stacks, slices] : {std::pair{1, 1}, std::pair{2, 3}, std::pair{4, 8}, std::pair{17, 5}}) {
+    // Pairs, not structured bindings: clang 14 cannot capture those in CAPTURE's lambda.
+    for (const std::pair<int, int>& s : {std::pair{1, 1}, std::pair{2, 3}, std::pair{4, 8}, std::pair{17, 5}}) {
+        const int stacks = s.first, slices = s.second;
         CAPTURE(stacks);
         CAPTURE(slices);
         const double r = 0.5 + stacks;
