@@ -68,8 +68,9 @@ struct FastDraw {
     std::size_t triangle_count() const noexcept { return index_count / 3; }
     // The vertex stage for vertices [begin, end) into `vertices`.
     std::uint32_t vertex_stage(std::size_t begin, std::size_t end) {
-        return clip ? fast_clip_vertex_stage(clip, uniforms, begin, end, vertices)
-                    : fast_vertex_stage(*mesh, uniforms, begin, end, vertices);
+        // By the mesh: clip-space input of no vertices has a null `clip`.
+        return mesh ? fast_vertex_stage(*mesh, uniforms, begin, end, vertices)
+                    : fast_clip_vertex_stage(clip, uniforms, begin, end, vertices);
     }
 };
 
@@ -210,7 +211,7 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
     for (int k = 0; k < 3; ++k) {
         const std::uint32_t j = i[k];
         // The position the vertex stage snapped, bit for bit.
-        v[k].position = d.clip ? d.clip[j].position : transform_point(d.uniforms.mvp, d.mesh->positions[j]);
+        v[k].position = d.mesh ? transform_point(d.uniforms.mvp, d.mesh->positions[j]) : d.clip[j].position;
         float rgb[3];
         colour_of(va.v[j], rgb);
         v[k].colour = {rgb[0], rgb[1], rgb[2], 1.0f};
