@@ -41,13 +41,15 @@ option(SCANRAST_INSTALL        "Generate the scanrast install rules"    ${SCANRA
 option(SCANRAST_BUILD_FUZZERS  "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 option(SCANRAST_CONSUMER_TESTS "With the tests: also the ones that build other projects using scanrast" ON)
 option(SCANRAST_WERROR         "Treat warnings as errors in scanrast's own targets" OFF)
-# The SIMD width of the fast path follows the target: scanrast's own targets
-# (tests, tools, examples, benchmarks) are built for this machine's
-# instruction set unless SCANRAST_NATIVE is OFF (then x86-64's baseline,
-# SSE2). SCANRAST_SIMD_WIDTH (16, 8, 4 or 1; empty: from the target) forces
-# a width, e.g. 1 to test the scalar lanes.
-option(SCANRAST_NATIVE         "Build scanrast's own targets with -march=native" ON)
-set(SCANRAST_SIMD_WIDTH "" CACHE STRING "Force the fast path's SIMD width in scanrast's own targets (16, 8, 4, 1)")
+# The fast path is compiled for every x86-64 SIMD width and picks one at run
+# time (scanrast/fast/targets.hpp), so scanrast's own targets (tests, tools,
+# examples, benchmarks) are built with default flags, as a consumer's would
+# be, and with the scalar pass too (SCANRAST_DISPATCH_SCALAR), so that the
+# tests can run every width (SCANRAST_SIMD_WIDTH=16, 8, 4 or 1 in the
+# environment). SCANRAST_NATIVE adds -march=native; SCANRAST_SIMD_WIDTH
+# compiles one width only (no run-time choice).
+option(SCANRAST_NATIVE         "Build scanrast's own targets with -march=native" OFF)
+set(SCANRAST_SIMD_WIDTH "" CACHE STRING "Compile only this SIMD width into scanrast's own targets (16, 8, 4, 1)")
 
 # Language level for scanrast's own targets (directory scope: a parent project
 # keeps its own settings; consumers get at least C++20 from the compile feature
@@ -176,6 +178,8 @@ if(SCANRAST_BUILD_TESTS OR SCANRAST_BUILD_EXAMPLES OR SCANRAST_BUILD_TOOLS OR SC
   endif()
   if(NOT SCANRAST_SIMD_WIDTH STREQUAL "")
     target_compile_definitions(scanrast_warnings INTERFACE SCANRAST_SIMD_WIDTH=${SCANRAST_SIMD_WIDTH})
+  else()
+    target_compile_definitions(scanrast_warnings INTERFACE SCANRAST_DISPATCH_SCALAR=1)
   endif()
 endif()
 

@@ -27,7 +27,10 @@ void vertex_stage(benchmark::State& state) {
     const scanrast::Mesh mesh = scanrast::uv_sphere(256, 512);
     const auto model = state.range(1) ? scanrast::LightingModel::phong : scanrast::LightingModel::opengl;
     const scanrast::Pipeline p = lit_pipeline(int(state.range(0)), model);
-    scanrast::fast::VertexUniforms u;
+    scanrast::fast::FastDraw d;
+    d.mesh = &mesh;
+    d.vertex_count = mesh.positions.size();
+    scanrast::fast::VertexUniforms& u = d.uniforms;
     const scanrast::VertexTransform t({p.model, p.view, p.projection});
     u.mvp = t.model_view_projection;
     u.model_view = t.model_view;
@@ -38,11 +41,12 @@ void vertex_stage(benchmark::State& state) {
     u.material = p.material;
     u.lights = scanrast::eye_space_lights(p);
     u.lights_prepared = scanrast::fast::prepare_lights(u.material, u.lights);
-    scanrast::fast::VertexArrays out;
-    out.resize(scanrast::fast::padded(mesh.positions.size()));
+    d.vertices.resize(scanrast::fast::padded(mesh.positions.size()));
+    // Through the pass the renderer would choose (scanrast::simd_width()).
+    const scanrast::fast::Kernels& k = scanrast::fast::active_kernels();
     for (auto _ : state) {
-        scanrast::fast::fast_vertex_stage(mesh, u, 0, mesh.positions.size(), out);
-        benchmark::DoNotOptimize(out.v.data());
+        k.vertex_stage(d, 0, mesh.positions.size());
+        benchmark::DoNotOptimize(d.vertices.v.data());
     }
     state.SetItemsProcessed(state.iterations() * std::int64_t(mesh.positions.size()));
 }

@@ -16,19 +16,18 @@
 
 #include <scanrast/framebuffer.hpp>
 #include <scanrast/setup.hpp>
-#include <scanrast/fast/lanes.hpp>
-#include <scanrast/fast/raster.hpp>
+#include <scanrast/fast/dispatch.hpp>
 
 #include <cstdint>
 #include <random>
 
 namespace {
 
-using scanrast::fast::simd::D;
-using scanrast::fast::simd::I;
-using scanrast::fast::simd::M;
-constexpr int N = scanrast::fast::simd::width;
-constexpr int DW = scanrast::fast::simd::double_width;
+using scanrast::fast::native::simd::D;
+using scanrast::fast::native::simd::I;
+using scanrast::fast::native::simd::M;
+constexpr int N = scanrast::fast::native::simd::width;
+constexpr int DW = scanrast::fast::native::simd::double_width;
 constexpr std::uint32_t seed = 20261217u;
 constexpr int rounds = 20000;
 
@@ -210,9 +209,9 @@ TEST_CASE("lane_edges and tile_coverage: the reference's edge functions and fill
             bh.v[k] = std::int32_t(std::min<std::int64_t>(b.y1 - b.y0, 4));
         }
         const I xs[3] = {x[0].load(), x[1].load(), x[2].load()}, ys[3] = {y[0].load(), y[1].load(), y[2].load()};
-        const auto edges = scanrast::fast::lane_edges(xs, ys, bx.load().shl<scanrast::subpixel_bits>(),
-                                                      by.load().shl<scanrast::subpixel_bits>());
-        const Lanes masks = stored(scanrast::fast::tile_coverage(edges, bw.load(), bh.load(), M::first(N)));
+        const auto edges = scanrast::fast::native::lane_edges(xs, ys, bx.load().shl<scanrast::subpixel_bits>(),
+                                                              by.load().shl<scanrast::subpixel_bits>());
+        const Lanes masks = stored(scanrast::fast::native::tile_coverage(edges, bw.load(), bh.load(), M::first(N)));
         for (int k = 0; k < N; ++k) {
             CAPTURE(sx[k][0]);
             CAPTURE(sy[k][0]);

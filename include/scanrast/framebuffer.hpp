@@ -26,7 +26,9 @@ namespace scanrast {
 // The row flip: memory holds rows top first, so window row y of a buffer
 // `height` rows high is memory row height - 1 - y. For scalar integers and
 // int32 lanes.
-template <class T> constexpr T memory_row(T height, T y) noexcept { return height - detail::IntOps<T>::splat(1) - y; }
+template <class T> SCANRAST_RULE T memory_row(T height, T y) noexcept {
+    return height - detail::IntOps<T>::splat(1) - y;
+}
 
 // The largest framebuffer width or height (as llvmpipe's largest surface).
 inline constexpr int max_framebuffer_size = 16384;

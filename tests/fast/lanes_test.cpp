@@ -1,4 +1,4 @@
-// The SIMD lanes of the fast path (fast/lanes.hpp) against scalar code:
+// The SIMD lanes of the fast path (fast/pass/lanes.hpp) against scalar code:
 // pow's error bound, colour packing, compress_store and the moves between
 // lanes and records.
 
@@ -12,10 +12,10 @@
 #include <random>
 #include <vector>
 
-#include <scanrast/fast/lanes.hpp>
+#include <scanrast/fast/dispatch.hpp>
 
 TEST_CASE("simd::compress_store keeps the chosen lanes in lane order") {
-    namespace simd = scanrast::fast::simd;
+    namespace simd = scanrast::fast::native::simd;
     constexpr int N = simd::width;
     alignas(64) std::int32_t lanes[N];
     for (int i = 0; i < N; ++i) lanes[i] = 100 + 7 * i;
@@ -34,7 +34,7 @@ TEST_CASE("simd::compress_store keeps the chosen lanes in lane order") {
 }
 
 TEST_CASE("simd::pow holds its stated error bound") {
-    namespace simd = scanrast::fast::simd;
+    namespace simd = scanrast::fast::native::simd;
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> ux(0.0f, 1.0f), uy(0.0f, 128.0f);
     double worst = 0.0;
@@ -55,7 +55,7 @@ TEST_CASE("simd::pow holds its stated error bound") {
         }
     }
     CAPTURE(worst);
-    CHECK(worst < scanrast::fast::simd::pow_relative_error_bound);
+    CHECK(worst < scanrast::fast::native::simd::pow_relative_error_bound);
     CHECK(small_wrong == 0);
     // The lighting equations' special cases.
     alignas(64) float x0[simd::width], y0[simd::width], out[simd::width];
@@ -68,7 +68,7 @@ TEST_CASE("simd::pow holds its stated error bound") {
 }
 
 TEST_CASE("simd::pack_rgba8 saturates each channel and orders the bytes r, g, b, a") {
-    namespace simd = scanrast::fast::simd;
+    namespace simd = scanrast::fast::native::simd;
     std::mt19937 rng(11);
     std::uniform_int_distribution<std::int32_t> any(-70000, 70000), byte(-2, 257);
     for (int it = 0; it < 2000; ++it) {
@@ -93,7 +93,7 @@ TEST_CASE("simd::pack_rgba8 saturates each channel and orders the bytes r, g, b,
 }
 
 TEST_CASE("simd::store_records8, store_records6 and load_vec3 move lanes to and from records") {
-    namespace simd = scanrast::fast::simd;
+    namespace simd = scanrast::fast::native::simd;
     constexpr int N = simd::width;
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> u(-100.0f, 100.0f);

@@ -1,5 +1,6 @@
-// The fast path's vertex stage (fast/vertex.hpp) against the reference's
-// (vertex.hpp, clip.hpp, setup.hpp), vertex by vertex: outcodes, snapped
+// The fast path's vertex stage (fast/pass/vertex.hpp), at every SIMD width
+// this CPU runs, against the reference's (vertex.hpp, clip.hpp, setup.hpp),
+// vertex by vertex: outcodes, snapped
 // window positions and 1 / w bit-identical, depth within an ulp, colour
 // within the error of simd::pow and the unorm16 rounding.
 
@@ -13,7 +14,6 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include <scanrast/fast/vertex.hpp>
 #include <scanrast/scanrast.hpp>
 
 namespace {
@@ -37,6 +37,19 @@ fast::VertexUniforms uniforms_of(const scanrast::Pipeline& p, const scanrast::Vi
     u.lights = scanrast::eye_space_lights(p);
     u.lights_prepared = fast::prepare_lights(u.material, u.lights);
     return u;
+}
+
+// Vertices [begin, end) of `mesh` through the vertex stage of pass `k`, into `out`.
+std::uint32_t vertex_stage(const fast::Kernels& k, const scanrast::Mesh& mesh, const fast::VertexUniforms& u,
+                           std::size_t begin, std::size_t end, fast::VertexArrays& out) {
+    fast::FastDraw d;
+    d.mesh = &mesh;
+    d.vertex_count = mesh.positions.size();
+    d.uniforms = u;
+    d.vertices = std::move(out);
+    const std::uint32_t code = k.vertex_stage(d, begin, end);
+    out = std::move(d.vertices);
+    return code;
 }
 
 // A mesh whose vertices reach every case of the vertex stage: inside the view,
@@ -66,12 +79,12 @@ scanrast::Mesh random_mesh(std::uint32_t seed, std::size_t n) {
     return m;
 }
 
-void check_vertex_stage(const scanrast::Mesh& mesh, const scanrast::Pipeline& p, const scanrast::Viewport& vp,
-                        std::uint32_t seed) {
+void check_vertex_stage(const fast::Kernels& k, const scanrast::Mesh& mesh, const scanrast::Pipeline& p,
+                        const scanrast::Viewport& vp, std::uint32_t seed) {
     const fast::VertexUniforms u = uniforms_of(p, vp);
     fast::VertexArrays out;
     out.resize(fast::padded(mesh.positions.size()), u.per_pixel);
-    const std::uint32_t seen = fast::fast_vertex_stage(mesh, u, 0, mesh.positions.size(), out);
+    const std::uint32_t seen = vertex_stage(k, mesh, u, 0, mesh.positions.size(), out);
 
     const std::vector<scanrast::Light> lights = scanrast::eye_space_lights(p);
     const scanrast::VertexShading shading{p.lighting, &p.material, {lights, p.global_ambient, p.lighting_model}};
@@ -141,38 +154,46 @@ scanrast::Pipeline pipeline(scanrast::LightingModel model, scanrast::Shading sha
 TEST_CASE("fast vertex stage: outcodes, snapped positions, 1/w, depth and colour as the reference's") {
     using scanrast::LightingModel;
     using scanrast::Shading;
-    std::uint32_t seed = 1000;
-    for (const LightingModel model : {LightingModel::opengl, LightingModel::phong})
-        for (const Shading shading : {Shading::gouraud, Shading::phong})
-            for (const bool lighting : {true, false}) {
-                ++seed;
-                CAPTURE(seed);
-                // Not a multiple of any lane width, so the last batch is partial.
-                const scanrast::Mesh mesh = random_mesh(seed, 997);
-                check_vertex_stage(mesh, pipeline(model, shading, lighting), {0, 0, 640, 480}, seed);
-                check_vertex_stage(mesh, pipeline(model, shading, lighting), {-300, 17, 1500, 999}, seed);
-            }
+    for (const int width : scanrast::available_simd_widths()) {
+        CAPTURE(width);
+        const fast::Kernels& k = fast::kernels_for(width);
+        std::uint32_t seed = 1000;
+        for (const LightingModel model : {LightingModel::opengl, LightingModel::phong})
+            for (const Shading shading : {Shading::gouraud, Shading::phong})
+                for (const bool lighting : {true, false}) {
+                    ++seed;
+                    CAPTURE(seed);
+                    // Not a multiple of any lane width, so the last batch is partial.
+                    const scanrast::Mesh mesh = random_mesh(seed, 997);
+                    check_vertex_stage(k, mesh, pipeline(model, shading, lighting), {0, 0, 640, 480}, seed);
+                    check_vertex_stage(k, mesh, pipeline(model, shading, lighting), {-300, 17, 1500, 999}, seed);
+                }
+    }
 }
 
 TEST_CASE("fast vertex stage: a range of the mesh is written and nothing else") {
     const scanrast::Mesh mesh = random_mesh(7, 300);
     const scanrast::Pipeline p = pipeline(scanrast::LightingModel::opengl, scanrast::Shading::gouraud, true);
     const fast::VertexUniforms u = uniforms_of(p, {0, 0, 640, 480});
-    fast::VertexArrays whole, part;
-    whole.resize(fast::padded(mesh.positions.size()));
-    part.resize(fast::padded(mesh.positions.size()));
-    fast::fast_vertex_stage(mesh, u, 0, mesh.positions.size(), whole);
-    const fast::PackedVertex marker{-1, -1, -1.0f, -1.0f, {7, 7, 7}, 7};
-    for (fast::PackedVertex& v : part.v) v = marker;
-    // A range that starts on a batch boundary of every width (as the renderer's chunks do).
-    const std::size_t begin = 64, end = 192;
-    fast::fast_vertex_stage(mesh, u, begin, end, part);
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-        CAPTURE(i);
-        const fast::PackedVertex &a = part.v[i], &b = i >= begin && i < end ? whole.v[i] : marker;
-        CHECK(a.x == b.x);
-        CHECK(a.y == b.y);
-        CHECK(a.code == b.code);
-        CHECK(a.colour[0] == b.colour[0]);
+    for (const int width : scanrast::available_simd_widths()) {
+        CAPTURE(width);
+        const fast::Kernels& k = fast::kernels_for(width);
+        fast::VertexArrays whole, part;
+        whole.resize(fast::padded(mesh.positions.size()));
+        part.resize(fast::padded(mesh.positions.size()));
+        vertex_stage(k, mesh, u, 0, mesh.positions.size(), whole);
+        const fast::PackedVertex marker{-1, -1, -1.0f, -1.0f, {7, 7, 7}, 7};
+        for (fast::PackedVertex& v : part.v) v = marker;
+        // A range that starts on a batch boundary of every width (as the renderer's chunks do).
+        const std::size_t begin = 64, end = 192;
+        vertex_stage(k, mesh, u, begin, end, part);
+        for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+            CAPTURE(i);
+            const fast::PackedVertex &a = part.v[i], &b = i >= begin && i < end ? whole.v[i] : marker;
+            CHECK(a.x == b.x);
+            CHECK(a.y == b.y);
+            CHECK(a.code == b.code);
+            CHECK(a.colour[0] == b.colour[0]);
+        }
     }
 }

@@ -15,3 +15,13 @@
 #else
 #define SCANRAST_CXX20 1
 #endif
+
+// The shared rules (setup.hpp, framebuffer.hpp) are templates that the fast
+// path instantiates with its lane types inside target regions (see
+// fast/foreach_pass.hpp). A template defined outside a region gets no
+// instruction set, so it must be inlined into the lanes' code that calls it.
+#if defined(__GNUC__)
+#define SCANRAST_RULE [[gnu::always_inline]] constexpr
+#else
+#define SCANRAST_RULE constexpr
+#endif

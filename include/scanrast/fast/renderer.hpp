@@ -38,8 +38,8 @@
 #include "../framebuffer.hpp"
 #include "../mesh.hpp"
 #include "../state.hpp"
-#include "band.hpp"
 #include "bin.hpp"
+#include "dispatch.hpp"
 #include "threads.hpp"
 
 namespace scanrast {
@@ -64,7 +64,8 @@ struct FlushTimings {
 };
 
 // Reusable state of the fast path: worker threads and scratch memory, kept
-// from frame to frame. The thread count is fixed at construction, and every
+// from frame to frame, and the SIMD width it draws with. The thread count
+// and the width are fixed at construction, and every
 // draw must agree with it: draw() throws scanrast::error for a Pipeline
 // whose options.threads is not threads() (0 meaning one per hardware
 // thread) or whose options.path is Path::reference, rather than draw in a
@@ -72,10 +73,17 @@ struct FlushTimings {
 class Renderer {
 public:
     // `threads` in all (the caller's included); 0 means one per hardware
-    // thread. Throws scanrast::error for a negative count.
-    explicit Renderer(int threads = 1) : pool_(fast::thread_count(threads)) {}
+    // thread. `simd_width` 16, 8, 4 or 1, or 0 for scanrast::simd_width()'s.
+    // Throws scanrast::error for a negative count or a width this program
+    // or CPU cannot run.
+    explicit Renderer(int threads = 1, int simd_width = 0)
+        : kernels_(simd_width == 0 ? &fast::active_kernels() : &fast::kernels_for(simd_width)),
+          pool_(fast::thread_count(threads)) {}
 
     int threads() const noexcept { return pool_.size(); }
+    int simd_width() const noexcept { return kernels_->width; }
+    const char* simd_name() const noexcept { return kernels_->name; }
+    const fast::Kernels& kernels() const noexcept { return *kernels_; }
     const FlushTimings& last_timings() const noexcept { return timings_; }
 
     // Queues a clear of the whole framebuffer. Clears and draws run in the
@@ -187,18 +195,19 @@ public:
             d.lit.reset(n);
             for (std::size_t c = first_chunk[i]; c < first_chunk[i + 1]; ++c) tasks.push_back({i, c});
         }
-        pool_.parallel_for(tasks.size(), [&](std::size_t k) {
-            const GeometryTask& task = tasks[k];
+        const fast::Kernels& k = *kernels_;
+        pool_.parallel_for(tasks.size(), [&](std::size_t t) {
+            const GeometryTask& task = tasks[t];
             fast::FastDraw& d = *draws_[task.draw];
             if (task.chunk == SIZE_MAX) {
-                const std::uint32_t code = d.vertex_stage(0, d.vertex_count);
+                const std::uint32_t code = k.vertex_stage(d, 0, d.vertex_count);
                 for (std::size_t c = first_chunk[task.draw]; c < first_chunk[task.draw + 1]; ++c)
-                    fast::bin_chunk(chunks_[c], chunk_scissor_[c], bands, code);
+                    k.bin_chunk(chunks_[c], chunk_scissor_[c], bands, code);
                 return;
             }
             fast::TriChunk& ch = chunks_[task.chunk];
-            const std::uint32_t code = fast::light_indexed(d, ch.begin, ch.end);
-            fast::bin_chunk(ch, chunk_scissor_[task.chunk], bands, code);
+            const std::uint32_t code = k.light_indexed(d, ch.begin, ch.end);
+            k.bin_chunk(ch, chunk_scissor_[task.chunk], bands, code);
         });
         for (std::size_t c = 0; c < nchunks; ++c)
             if (chunks_[c].bad_index != SIZE_MAX) {
@@ -228,7 +237,7 @@ public:
                 }
                 for (std::size_t c = first_chunk[op.draw]; c < first_chunk[op.draw + 1]; ++c) {
                     const PixelRect clip = intersect(chunk_scissor_[c], {0, y0, width, y1});
-                    fast::draw_band(chunks_[c], b, {colour, depth, width, height, clip}, counts);
+                    k.draw_band(chunks_[c], b, {colour, depth, width, height, clip}, counts);
                 }
             }
             band_counts[b] = counts;
@@ -306,6 +315,7 @@ private:
         queue_draw(d, o);
     }
 
+    const fast::Kernels* kernels_;
     fast::ThreadPool pool_;
     std::vector<std::unique_ptr<fast::FastDraw>> draws_;
     std::vector<std::optional<Viewport>> viewports_;
@@ -319,15 +329,17 @@ private:
 namespace fast {
 // The Renderer that draw() and draw_clip() use on the calling thread: one
 // per thread (never shared, so no locking and no order between threads),
-// made again when a draw asks for another thread count. Its workers sleep
+// made again when a draw asks for another thread count or the SIMD width
+// has been changed (set_simd_width). Its workers sleep
 // between draws and, with its scratch memory (as much as the largest draw
 // needed), live until the calling thread exits.
 inline Renderer& thread_renderer(int threads) {
     thread_local std::unique_ptr<Renderer> cached;
     const int n = thread_count(threads);
-    if (!cached || cached->threads() != n) {
+    const Kernels& k = active_kernels();
+    if (!cached || cached->threads() != n || &cached->kernels() != &k) {
         cached.reset();  // its workers end before the new ones start
-        cached = std::make_unique<Renderer>(n);
+        cached = std::make_unique<Renderer>(n, k.width);
     }
     return *cached;
 }

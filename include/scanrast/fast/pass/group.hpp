@@ -1,4 +1,3 @@
-#pragma once
 // The fast path's group rasterizer, for AVX-512 with conflict detection:
 // consecutive tiny triangles of a band (boxes of at most 8 x 8 pixels,
 // unlit) drawn 16 lanes at a time. Setup and coverage take one lane per
@@ -13,18 +12,14 @@
 // are written in rounds, an earlier one before a later one, so each pixel
 // sees its fragments in submission order.
 
-#include "../detail/config.hpp"
-#if SCANRAST_CXX20
+// No include guard: compiled once per pass (see fast/foreach_pass.hpp).
+#if !defined(SCANRAST_PASS_WIDTH)
+#error "fast/pass/ headers are compiled through fast/foreach_pass.hpp"
+#endif
 
-#include <bit>
-#include <cstdint>
+namespace scanrast::fast::SCANRAST_PASS_NS {
 
-#include "raster.hpp"
-#include "lanes.hpp"
-
-namespace scanrast::fast {
-
-#if SCANRAST_SIMD_WIDTH == 16 && defined(__AVX512CD__) && defined(__AVX512VL__)
+#if SCANRAST_PASS_WIDTH == 16 && SCANRAST_PASS_AVX512CD && SCANRAST_PASS_AVX512VL
 inline constexpr bool group_rasterizer = true;
 #else
 inline constexpr bool group_rasterizer = false;
@@ -44,7 +39,7 @@ struct TriangleGroup {
     int n = 0;
 };
 
-#if SCANRAST_SIMD_WIDTH == 16 && defined(__AVX512CD__) && defined(__AVX512VL__)
+#if SCANRAST_PASS_WIDTH == 16 && SCANRAST_PASS_AVX512CD && SCANRAST_PASS_AVX512VL
 // Intrinsics used directly: GCC 12's warnings about their self-initialised
 // undefined vectors are off here as in simd.hpp (bug 105593).
 #if defined(__GNUC__) && !defined(__clang__)
@@ -181,5 +176,4 @@ inline void rasterize_group(const PackedVertex*, const TriangleGroup&, const Ras
                             ShadeCounts&) {}  // never called: group_rasterizer is false
 #endif
 
-}  // namespace scanrast::fast
-#endif  // SCANRAST_CXX20
+}  // namespace scanrast::fast::SCANRAST_PASS_NS

@@ -1,57 +1,16 @@
-#pragma once
-// SIMD lane types for the fast path, one set per build: F (float lanes),
-// I (int32 lanes), M (a lane mask) and D (double lanes, half as many).
-// The width follows the target: AVX-512F 16, AVX2 + FMA 8, SSE2 4, else a
-// scalar width of 1 that always compiles. SCANRAST_SIMD_WIDTH (16, 8, 4, 1)
-// overrides it, e.g. to test a narrower width on a wider machine. The fast
-// path is written once over these types; the choice changes no public type.
+// SIMD lane types of one pass of the fast path (see fast/foreach_pass.hpp):
+// F (float lanes), I (int32 lanes), M (a lane mask) and D (double lanes,
+// half as many). The pass's width SCANRAST_PASS_WIDTH picks them: 16
+// AVX-512, 8 AVX2 + FMA, 4 SSE2, 1 scalar. The fast path is written once
+// over these types; each pass compiles it again in a namespace of its own.
+//
+// Every function here gets the pass's instruction set: from the target
+// region the pass is compiled in, and, for the operators defined as
+// friends (which GCC leaves out of such a region), from SCANRAST_PASS_ATTR.
+// No include guard: compiled once per pass.
 
-#include "../detail/config.hpp"
-#if SCANRAST_CXX20
-#include "../detail/numeric.hpp"
-
-#include <bit>
-#include <cmath>
-#include <cstddef>
-#include <cstdint>
-#include <cstring>
-
-#if !defined(SCANRAST_SIMD_WIDTH)
-#if defined(__AVX512F__)
-#define SCANRAST_SIMD_WIDTH 16
-#elif defined(__AVX2__) && defined(__FMA__)
-#define SCANRAST_SIMD_WIDTH 8
-#elif defined(__SSE2__) || defined(_M_X64)
-#define SCANRAST_SIMD_WIDTH 4
-#else
-#define SCANRAST_SIMD_WIDTH 1
-#endif
-#endif
-
-#if SCANRAST_SIMD_WIDTH == 16
-#if !defined(__AVX512F__)
-#error "SCANRAST_SIMD_WIDTH 16 needs AVX-512F (-mavx512f or -march=...)"
-#endif
-// GCC 12's AVX-512 intrinsics initialise their undefined vectors from
-// themselves, which -Wuninitialized reports wherever they are inlined.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <immintrin.h>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
-#elif SCANRAST_SIMD_WIDTH == 8
-#if !defined(__AVX2__) || !defined(__FMA__)
-#error "SCANRAST_SIMD_WIDTH 8 needs AVX2 and FMA (-mavx2 -mfma or -march=...)"
-#endif
-#include <immintrin.h>
-#elif SCANRAST_SIMD_WIDTH == 4
-#include <emmintrin.h>
-#elif SCANRAST_SIMD_WIDTH != 1
-#error "SCANRAST_SIMD_WIDTH must be 16, 8, 4 or 1"
+#if !defined(SCANRAST_PASS_WIDTH)
+#error "fast/pass/ headers are compiled through fast/foreach_pass.hpp"
 #endif
 
 // GCC 12 (bug 105593) warns about its own intrinsics' self-initialised
@@ -63,19 +22,10 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
-namespace scanrast::fast::simd {
+namespace scanrast::fast::SCANRAST_PASS_NS::simd {
 
-inline constexpr int width = SCANRAST_SIMD_WIDTH;
+inline constexpr int width = SCANRAST_PASS_WIDTH;
 inline constexpr int double_width = width > 1 ? width / 2 : 1;
-
-// The row moves and the short helpers of the inner loops (rcp, clamp01,
-// pack_rgba8, ...) are a few instructions each, but long enough that GCC
-// would call them, passing the lanes through memory.
-#if defined(__GNUC__)
-#define SCANRAST_ROWS_INLINE [[gnu::always_inline]] inline
-#else
-#define SCANRAST_ROWS_INLINE inline
-#endif
 
 // Row `row` of lanes in rows of 4 (load_rows, store_rows): the address
 // p + row * stride, worked out on integers. A row beyond the buffer has
@@ -86,13 +36,13 @@ template <class T> SCANRAST_ROWS_INLINE T* row_address(T* p, std::ptrdiff_t stri
                                 std::uintptr_t(row * stride * std::ptrdiff_t(sizeof(T))));
 }
 
-#if SCANRAST_SIMD_WIDTH == 16
+#if SCANRAST_PASS_WIDTH == 16
 inline constexpr const char* name = "avx512";
 struct M {
     __mmask16 m;
-    friend M operator&(M a, M b) { return {__mmask16(a.m & b.m)}; }
-    friend M operator|(M a, M b) { return {__mmask16(a.m | b.m)}; }
-    friend M operator~(M a) { return {__mmask16(~a.m)}; }
+    friend SCANRAST_PASS_ATTR M operator&(M a, M b) { return {__mmask16(a.m & b.m)}; }
+    friend SCANRAST_PASS_ATTR M operator|(M a, M b) { return {__mmask16(a.m | b.m)}; }
+    friend SCANRAST_PASS_ATTR M operator~(M a) { return {__mmask16(~a.m)}; }
     std::uint32_t bits() const { return m; }
     bool any() const { return m != 0; }
     bool all() const { return m == 0xffff; }
@@ -107,7 +57,7 @@ struct F {
     void store(float* p) const { _mm512_storeu_ps(p, v); }
     void store(float* p, M m) const { _mm512_mask_storeu_ps(p, m.m, v); }
     // Lanes in rows of 4: lane i is p[(i / 4) * stride + i % 4] (see row_address).
-#if defined(__AVX512VL__)
+#if SCANRAST_PASS_AVX512VL
     SCANRAST_ROWS_INLINE static F load_rows(const float* p, std::ptrdiff_t stride, M m) {
         __m512 r = _mm512_castps128_ps512(_mm_maskz_loadu_ps(__mmask8(m.m & 15u), p));
         r = _mm512_insertf32x4(r, _mm_maskz_loadu_ps(__mmask8(m.m >> 4 & 15u), row_address(p, stride, 1)), 1);
@@ -134,16 +84,16 @@ struct F {
     }
 #endif
     static F ramp() { return {_mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15)}; }
-    friend F operator+(F a, F b) { return {_mm512_add_ps(a.v, b.v)}; }
-    friend F operator-(F a, F b) { return {_mm512_sub_ps(a.v, b.v)}; }
-    friend F operator*(F a, F b) { return {_mm512_mul_ps(a.v, b.v)}; }
-    friend F operator/(F a, F b) { return {_mm512_div_ps(a.v, b.v)}; }
-    friend M operator<(F a, F b) { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_LT_OQ)}; }
-    friend M operator<=(F a, F b) { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_LE_OQ)}; }
-    friend M operator>(F a, F b) { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_GT_OQ)}; }
-    friend M operator>=(F a, F b) { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_GE_OQ)}; }
-    friend M operator==(F a, F b) { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_EQ_OQ)}; }
-    friend M operator!=(F a, F b) { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_NEQ_UQ)}; }
+    friend SCANRAST_PASS_ATTR F operator+(F a, F b) { return {_mm512_add_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR F operator-(F a, F b) { return {_mm512_sub_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR F operator*(F a, F b) { return {_mm512_mul_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR F operator/(F a, F b) { return {_mm512_div_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR M operator<(F a, F b) { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_LT_OQ)}; }
+    friend SCANRAST_PASS_ATTR M operator<=(F a, F b) { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_LE_OQ)}; }
+    friend SCANRAST_PASS_ATTR M operator>(F a, F b) { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_GT_OQ)}; }
+    friend SCANRAST_PASS_ATTR M operator>=(F a, F b) { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_GE_OQ)}; }
+    friend SCANRAST_PASS_ATTR M operator==(F a, F b) { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_EQ_OQ)}; }
+    friend SCANRAST_PASS_ATTR M operator!=(F a, F b) { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_NEQ_UQ)}; }
 };
 inline F fmadd(F a, F b, F c) { return {_mm512_fmadd_ps(a.v, b.v, c.v)}; }
 inline F min(F a, F b) { return {_mm512_min_ps(a.v, b.v)}; }
@@ -160,7 +110,7 @@ struct I {
     void store(std::int32_t* p) const { _mm512_storeu_si512(p, v); }
     void store(std::uint32_t* p, M m) const { _mm512_mask_storeu_epi32(p, m.m, v); }
     SCANRAST_ROWS_INLINE void store_rows(std::uint32_t* p, std::ptrdiff_t stride, M m) const {  // as F::store_rows
-#if defined(__AVX512VL__)
+#if SCANRAST_PASS_AVX512VL
         _mm_mask_storeu_epi32(p, __mmask8(m.m & 15u), _mm512_castsi512_si128(v));
         _mm_mask_storeu_epi32(row_address(p, stride, 1), __mmask8(m.m >> 4 & 15u), _mm512_extracti32x4_epi32(v, 1));
         _mm_mask_storeu_epi32(row_address(p, stride, 2), __mmask8(m.m >> 8 & 15u), _mm512_extracti32x4_epi32(v, 2));
@@ -172,12 +122,12 @@ struct I {
     static I ramp() { return {_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15)}; }
     // Lanes base[index[i]].
     static I gather(const std::int32_t* base, I index) { return {_mm512_i32gather_epi32(index.v, base, 4)}; }
-    friend I operator*(I a, I b) { return {_mm512_mullo_epi32(a.v, b.v)}; }
-    friend I operator+(I a, I b) { return {_mm512_add_epi32(a.v, b.v)}; }
-    friend I operator-(I a, I b) { return {_mm512_sub_epi32(a.v, b.v)}; }
-    friend I operator|(I a, I b) { return {_mm512_or_si512(a.v, b.v)}; }
-    friend I operator&(I a, I b) { return {_mm512_and_si512(a.v, b.v)}; }
-    friend M operator>=(I a, I b) { return {_mm512_cmpge_epi32_mask(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR I operator*(I a, I b) { return {_mm512_mullo_epi32(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR I operator+(I a, I b) { return {_mm512_add_epi32(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR I operator-(I a, I b) { return {_mm512_sub_epi32(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR I operator|(I a, I b) { return {_mm512_or_si512(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR I operator&(I a, I b) { return {_mm512_and_si512(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR M operator>=(I a, I b) { return {_mm512_cmpge_epi32_mask(a.v, b.v)}; }
     template <int S> I shl() const { return {_mm512_slli_epi32(v, S)}; }
     template <int S> I shr() const { return {_mm512_srai_epi32(v, S)}; }
 };
@@ -191,7 +141,7 @@ inline F as_float(I a) { return {_mm512_castsi512_ps(a.v)}; }
 // RGBA8 pixels (r | g << 8 | b << 16 | 255 << 24) from int lanes, each
 // channel saturated to [0, 255].
 SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
-#if defined(__AVX512BW__)
+#if SCANRAST_PASS_AVX512BW
     // Within each 128-bit lane: bytes r0-3 b0-3 g0-3 a0-3, then reordered by pixel.
     const __m512i rb = _mm512_packs_epi32(r.v, b.v), ga = _mm512_packs_epi32(g.v, _mm512_set1_epi32(255));
     const __m512i order = _mm512_broadcast_i32x4(_mm_setr_epi8(0, 8, 4, 12, 1, 9, 5, 13, 2, 10, 6, 14, 3, 11, 7, 15));
@@ -299,24 +249,26 @@ struct D {
     void store_rounded(std::int32_t* p) const {
         _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), _mm512_cvtpd_epi32(v));
     }
-    friend D operator+(D a, D b) { return {_mm512_add_pd(a.v, b.v)}; }
-    friend D operator-(D a, D b) { return {_mm512_sub_pd(a.v, b.v)}; }
-    friend D operator*(D a, D b) { return {_mm512_mul_pd(a.v, b.v)}; }
-    friend D operator-(D a) { return {_mm512_sub_pd(_mm512_setzero_pd(), a.v)}; }
+    friend SCANRAST_PASS_ATTR D operator+(D a, D b) { return {_mm512_add_pd(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR D operator-(D a, D b) { return {_mm512_sub_pd(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR D operator*(D a, D b) { return {_mm512_mul_pd(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR D operator-(D a) { return {_mm512_sub_pd(_mm512_setzero_pd(), a.v)}; }
     // Lane mask bits of a < b (NaN: false).
-    friend std::uint32_t operator<(D a, D b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ); }
-    friend std::uint32_t operator>(D a, D b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ); }
+    friend SCANRAST_PASS_ATTR std::uint32_t operator<(D a, D b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ); }
+    friend SCANRAST_PASS_ATTR std::uint32_t operator>(D a, D b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ); }
 };
 inline D min(D a, D b) { return {_mm512_min_pd(a.v, b.v)}; }
 inline D max(D a, D b) { return {_mm512_max_pd(a.v, b.v)}; }
 
-#elif SCANRAST_SIMD_WIDTH == 8
+#elif SCANRAST_PASS_WIDTH == 8
 inline constexpr const char* name = "avx2";
 struct M {
     __m256 m;  // all-ones or all-zeros lanes
-    friend M operator&(M a, M b) { return {_mm256_and_ps(a.m, b.m)}; }
-    friend M operator|(M a, M b) { return {_mm256_or_ps(a.m, b.m)}; }
-    friend M operator~(M a) { return {_mm256_xor_ps(a.m, _mm256_castsi256_ps(_mm256_set1_epi32(-1)))}; }
+    friend SCANRAST_PASS_ATTR M operator&(M a, M b) { return {_mm256_and_ps(a.m, b.m)}; }
+    friend SCANRAST_PASS_ATTR M operator|(M a, M b) { return {_mm256_or_ps(a.m, b.m)}; }
+    friend SCANRAST_PASS_ATTR M operator~(M a) {
+        return {_mm256_xor_ps(a.m, _mm256_castsi256_ps(_mm256_set1_epi32(-1)))};
+    }
     std::uint32_t bits() const { return std::uint32_t(_mm256_movemask_ps(m)); }
     bool any() const { return bits() != 0; }
     bool all() const { return bits() == 0xff; }
@@ -346,16 +298,16 @@ struct F {
         _mm_maskstore_ps(row_address(p, stride, 1), m.high(), _mm256_extractf128_ps(v, 1));
     }
     static F ramp() { return {_mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7)}; }
-    friend F operator+(F a, F b) { return {_mm256_add_ps(a.v, b.v)}; }
-    friend F operator-(F a, F b) { return {_mm256_sub_ps(a.v, b.v)}; }
-    friend F operator*(F a, F b) { return {_mm256_mul_ps(a.v, b.v)}; }
-    friend F operator/(F a, F b) { return {_mm256_div_ps(a.v, b.v)}; }
-    friend M operator<(F a, F b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_LT_OQ)}; }
-    friend M operator<=(F a, F b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_LE_OQ)}; }
-    friend M operator>(F a, F b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_GT_OQ)}; }
-    friend M operator>=(F a, F b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_GE_OQ)}; }
-    friend M operator==(F a, F b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_EQ_OQ)}; }
-    friend M operator!=(F a, F b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_NEQ_UQ)}; }
+    friend SCANRAST_PASS_ATTR F operator+(F a, F b) { return {_mm256_add_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR F operator-(F a, F b) { return {_mm256_sub_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR F operator*(F a, F b) { return {_mm256_mul_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR F operator/(F a, F b) { return {_mm256_div_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR M operator<(F a, F b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_LT_OQ)}; }
+    friend SCANRAST_PASS_ATTR M operator<=(F a, F b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_LE_OQ)}; }
+    friend SCANRAST_PASS_ATTR M operator>(F a, F b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_GT_OQ)}; }
+    friend SCANRAST_PASS_ATTR M operator>=(F a, F b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_GE_OQ)}; }
+    friend SCANRAST_PASS_ATTR M operator==(F a, F b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_EQ_OQ)}; }
+    friend SCANRAST_PASS_ATTR M operator!=(F a, F b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_NEQ_UQ)}; }
 };
 inline F fmadd(F a, F b, F c) { return {_mm256_fmadd_ps(a.v, b.v, c.v)}; }
 inline F min(F a, F b) { return {_mm256_min_ps(a.v, b.v)}; }
@@ -379,12 +331,12 @@ struct I {
     }
     static I ramp() { return {_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)}; }
     static I gather(const std::int32_t* base, I index) { return {_mm256_i32gather_epi32(base, index.v, 4)}; }
-    friend I operator*(I a, I b) { return {_mm256_mullo_epi32(a.v, b.v)}; }
-    friend I operator+(I a, I b) { return {_mm256_add_epi32(a.v, b.v)}; }
-    friend I operator-(I a, I b) { return {_mm256_sub_epi32(a.v, b.v)}; }
-    friend I operator|(I a, I b) { return {_mm256_or_si256(a.v, b.v)}; }
-    friend I operator&(I a, I b) { return {_mm256_and_si256(a.v, b.v)}; }
-    friend M operator>=(I a, I b) {
+    friend SCANRAST_PASS_ATTR I operator*(I a, I b) { return {_mm256_mullo_epi32(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR I operator+(I a, I b) { return {_mm256_add_epi32(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR I operator-(I a, I b) { return {_mm256_sub_epi32(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR I operator|(I a, I b) { return {_mm256_or_si256(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR I operator&(I a, I b) { return {_mm256_and_si256(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR M operator>=(I a, I b) {
         return {_mm256_castsi256_ps(_mm256_cmpgt_epi32(a.v, _mm256_sub_epi32(b.v, _mm256_set1_epi32(1))))};
     }
     template <int S> I shl() const { return {_mm256_slli_epi32(v, S)}; }
@@ -435,27 +387,27 @@ struct D {
     void store_rounded(std::int32_t* p) const {
         _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm256_cvtpd_epi32(v));
     }
-    friend D operator+(D a, D b) { return {_mm256_add_pd(a.v, b.v)}; }
-    friend D operator-(D a, D b) { return {_mm256_sub_pd(a.v, b.v)}; }
-    friend D operator*(D a, D b) { return {_mm256_mul_pd(a.v, b.v)}; }
-    friend D operator-(D a) { return {_mm256_sub_pd(_mm256_setzero_pd(), a.v)}; }
-    friend std::uint32_t operator<(D a, D b) {
+    friend SCANRAST_PASS_ATTR D operator+(D a, D b) { return {_mm256_add_pd(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR D operator-(D a, D b) { return {_mm256_sub_pd(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR D operator*(D a, D b) { return {_mm256_mul_pd(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR D operator-(D a) { return {_mm256_sub_pd(_mm256_setzero_pd(), a.v)}; }
+    friend SCANRAST_PASS_ATTR std::uint32_t operator<(D a, D b) {
         return std::uint32_t(_mm256_movemask_pd(_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)));
     }
-    friend std::uint32_t operator>(D a, D b) {
+    friend SCANRAST_PASS_ATTR std::uint32_t operator>(D a, D b) {
         return std::uint32_t(_mm256_movemask_pd(_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ)));
     }
 };
 inline D min(D a, D b) { return {_mm256_min_pd(a.v, b.v)}; }
 inline D max(D a, D b) { return {_mm256_max_pd(a.v, b.v)}; }
 
-#elif SCANRAST_SIMD_WIDTH == 4
+#elif SCANRAST_PASS_WIDTH == 4
 inline constexpr const char* name = "sse2";
 struct M {
     __m128 m;
-    friend M operator&(M a, M b) { return {_mm_and_ps(a.m, b.m)}; }
-    friend M operator|(M a, M b) { return {_mm_or_ps(a.m, b.m)}; }
-    friend M operator~(M a) { return {_mm_xor_ps(a.m, _mm_castsi128_ps(_mm_set1_epi32(-1)))}; }
+    friend SCANRAST_PASS_ATTR M operator&(M a, M b) { return {_mm_and_ps(a.m, b.m)}; }
+    friend SCANRAST_PASS_ATTR M operator|(M a, M b) { return {_mm_or_ps(a.m, b.m)}; }
+    friend SCANRAST_PASS_ATTR M operator~(M a) { return {_mm_xor_ps(a.m, _mm_castsi128_ps(_mm_set1_epi32(-1)))}; }
     std::uint32_t bits() const { return std::uint32_t(_mm_movemask_ps(m)); }
     bool any() const { return bits() != 0; }
     bool all() const { return bits() == 0xf; }
@@ -484,16 +436,16 @@ struct F {
     static F load_rows(const float* p, std::ptrdiff_t, M m) { return load(p, m); }
     void store_rows(float* p, std::ptrdiff_t, M m) const { store(p, m); }
     static F ramp() { return {_mm_setr_ps(0, 1, 2, 3)}; }
-    friend F operator+(F a, F b) { return {_mm_add_ps(a.v, b.v)}; }
-    friend F operator-(F a, F b) { return {_mm_sub_ps(a.v, b.v)}; }
-    friend F operator*(F a, F b) { return {_mm_mul_ps(a.v, b.v)}; }
-    friend F operator/(F a, F b) { return {_mm_div_ps(a.v, b.v)}; }
-    friend M operator<(F a, F b) { return {_mm_cmplt_ps(a.v, b.v)}; }
-    friend M operator<=(F a, F b) { return {_mm_cmple_ps(a.v, b.v)}; }
-    friend M operator>(F a, F b) { return {_mm_cmpgt_ps(a.v, b.v)}; }
-    friend M operator>=(F a, F b) { return {_mm_cmpge_ps(a.v, b.v)}; }
-    friend M operator==(F a, F b) { return {_mm_cmpeq_ps(a.v, b.v)}; }
-    friend M operator!=(F a, F b) { return {_mm_cmpneq_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR F operator+(F a, F b) { return {_mm_add_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR F operator-(F a, F b) { return {_mm_sub_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR F operator*(F a, F b) { return {_mm_mul_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR F operator/(F a, F b) { return {_mm_div_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR M operator<(F a, F b) { return {_mm_cmplt_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR M operator<=(F a, F b) { return {_mm_cmple_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR M operator>(F a, F b) { return {_mm_cmpgt_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR M operator>=(F a, F b) { return {_mm_cmpge_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR M operator==(F a, F b) { return {_mm_cmpeq_ps(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR M operator!=(F a, F b) { return {_mm_cmpneq_ps(a.v, b.v)}; }
 };
 inline F fmadd(F a, F b, F c) { return {_mm_add_ps(_mm_mul_ps(a.v, b.v), c.v)}; }
 inline F min(F a, F b) { return {_mm_min_ps(a.v, b.v)}; }
@@ -524,17 +476,17 @@ struct I {
         return {_mm_setr_epi32(base[k[0]], base[k[1]], base[k[2]], base[k[3]])};
     }
     // SSE2 has no 32-bit multiply: the low halves of two 32x32 products.
-    friend I operator*(I a, I b) {
+    friend SCANRAST_PASS_ATTR I operator*(I a, I b) {
         const __m128i even = _mm_mul_epu32(a.v, b.v);
         const __m128i odd = _mm_mul_epu32(_mm_srli_si128(a.v, 4), _mm_srli_si128(b.v, 4));
         return {_mm_unpacklo_epi32(_mm_shuffle_epi32(even, _MM_SHUFFLE(0, 0, 2, 0)),
                                    _mm_shuffle_epi32(odd, _MM_SHUFFLE(0, 0, 2, 0)))};
     }
-    friend I operator+(I a, I b) { return {_mm_add_epi32(a.v, b.v)}; }
-    friend I operator-(I a, I b) { return {_mm_sub_epi32(a.v, b.v)}; }
-    friend I operator|(I a, I b) { return {_mm_or_si128(a.v, b.v)}; }
-    friend I operator&(I a, I b) { return {_mm_and_si128(a.v, b.v)}; }
-    friend M operator>=(I a, I b) {
+    friend SCANRAST_PASS_ATTR I operator+(I a, I b) { return {_mm_add_epi32(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR I operator-(I a, I b) { return {_mm_sub_epi32(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR I operator|(I a, I b) { return {_mm_or_si128(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR I operator&(I a, I b) { return {_mm_and_si128(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR M operator>=(I a, I b) {
         return {_mm_castsi128_ps(_mm_cmpgt_epi32(a.v, _mm_sub_epi32(b.v, _mm_set1_epi32(1))))};
     }
     template <int S> I shl() const { return {_mm_slli_epi32(v, S)}; }
@@ -586,12 +538,16 @@ struct D {
         _mm_storel_epi64(reinterpret_cast<__m128i*>(p), _mm_castps_si128(_mm_cvtpd_ps(v)));
     }
     void store_rounded(std::int32_t* p) const { _mm_storel_epi64(reinterpret_cast<__m128i*>(p), _mm_cvtpd_epi32(v)); }
-    friend D operator+(D a, D b) { return {_mm_add_pd(a.v, b.v)}; }
-    friend D operator-(D a, D b) { return {_mm_sub_pd(a.v, b.v)}; }
-    friend D operator*(D a, D b) { return {_mm_mul_pd(a.v, b.v)}; }
-    friend D operator-(D a) { return {_mm_sub_pd(_mm_setzero_pd(), a.v)}; }
-    friend std::uint32_t operator<(D a, D b) { return std::uint32_t(_mm_movemask_pd(_mm_cmplt_pd(a.v, b.v))); }
-    friend std::uint32_t operator>(D a, D b) { return std::uint32_t(_mm_movemask_pd(_mm_cmpgt_pd(a.v, b.v))); }
+    friend SCANRAST_PASS_ATTR D operator+(D a, D b) { return {_mm_add_pd(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR D operator-(D a, D b) { return {_mm_sub_pd(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR D operator*(D a, D b) { return {_mm_mul_pd(a.v, b.v)}; }
+    friend SCANRAST_PASS_ATTR D operator-(D a) { return {_mm_sub_pd(_mm_setzero_pd(), a.v)}; }
+    friend SCANRAST_PASS_ATTR std::uint32_t operator<(D a, D b) {
+        return std::uint32_t(_mm_movemask_pd(_mm_cmplt_pd(a.v, b.v)));
+    }
+    friend SCANRAST_PASS_ATTR std::uint32_t operator>(D a, D b) {
+        return std::uint32_t(_mm_movemask_pd(_mm_cmpgt_pd(a.v, b.v)));
+    }
 };
 inline D min(D a, D b) { return {_mm_min_pd(a.v, b.v)}; }
 inline D max(D a, D b) { return {_mm_max_pd(a.v, b.v)}; }
@@ -600,9 +556,9 @@ inline D max(D a, D b) { return {_mm_max_pd(a.v, b.v)}; }
 inline constexpr const char* name = "scalar";
 struct M {
     bool m;
-    friend M operator&(M a, M b) { return {a.m && b.m}; }
-    friend M operator|(M a, M b) { return {a.m || b.m}; }
-    friend M operator~(M a) { return {!a.m}; }
+    friend SCANRAST_PASS_ATTR M operator&(M a, M b) { return {a.m && b.m}; }
+    friend SCANRAST_PASS_ATTR M operator|(M a, M b) { return {a.m || b.m}; }
+    friend SCANRAST_PASS_ATTR M operator~(M a) { return {!a.m}; }
     std::uint32_t bits() const { return m ? 1u : 0u; }
     bool any() const { return m; }
     bool all() const { return m; }
@@ -621,16 +577,16 @@ struct F {
     static F load_rows(const float* p, std::ptrdiff_t, M m) { return load(p, m); }
     void store_rows(float* p, std::ptrdiff_t, M m) const { store(p, m); }
     static F ramp() { return {0.0f}; }
-    friend F operator+(F a, F b) { return {a.v + b.v}; }
-    friend F operator-(F a, F b) { return {a.v - b.v}; }
-    friend F operator*(F a, F b) { return {a.v * b.v}; }
-    friend F operator/(F a, F b) { return {a.v / b.v}; }
-    friend M operator<(F a, F b) { return {a.v < b.v}; }
-    friend M operator<=(F a, F b) { return {a.v <= b.v}; }
-    friend M operator>(F a, F b) { return {a.v > b.v}; }
-    friend M operator>=(F a, F b) { return {a.v >= b.v}; }
-    friend M operator==(F a, F b) { return {a.v == b.v}; }
-    friend M operator!=(F a, F b) { return {a.v != b.v}; }
+    friend SCANRAST_PASS_ATTR F operator+(F a, F b) { return {a.v + b.v}; }
+    friend SCANRAST_PASS_ATTR F operator-(F a, F b) { return {a.v - b.v}; }
+    friend SCANRAST_PASS_ATTR F operator*(F a, F b) { return {a.v * b.v}; }
+    friend SCANRAST_PASS_ATTR F operator/(F a, F b) { return {a.v / b.v}; }
+    friend SCANRAST_PASS_ATTR M operator<(F a, F b) { return {a.v < b.v}; }
+    friend SCANRAST_PASS_ATTR M operator<=(F a, F b) { return {a.v <= b.v}; }
+    friend SCANRAST_PASS_ATTR M operator>(F a, F b) { return {a.v > b.v}; }
+    friend SCANRAST_PASS_ATTR M operator>=(F a, F b) { return {a.v >= b.v}; }
+    friend SCANRAST_PASS_ATTR M operator==(F a, F b) { return {a.v == b.v}; }
+    friend SCANRAST_PASS_ATTR M operator!=(F a, F b) { return {a.v != b.v}; }
 };
 inline F fmadd(F a, F b, F c) { return {a.v * b.v + c.v}; }
 inline F min(F a, F b) { return {b.v < a.v ? b.v : a.v}; }
@@ -651,13 +607,13 @@ struct I {
     void store_rows(std::uint32_t* p, std::ptrdiff_t, M m) const { store(p, m); }
     static I ramp() { return {0}; }
     static I gather(const std::int32_t* base, I index) { return {base[index.v]}; }
-    friend I operator*(I a, I b) { return {std::int32_t(std::uint32_t(a.v) * std::uint32_t(b.v))}; }
+    friend SCANRAST_PASS_ATTR I operator*(I a, I b) { return {std::int32_t(std::uint32_t(a.v) * std::uint32_t(b.v))}; }
     // Wrapping, as the vector instructions do (the fast path never relies on it).
-    friend I operator+(I a, I b) { return {std::int32_t(std::uint32_t(a.v) + std::uint32_t(b.v))}; }
-    friend I operator-(I a, I b) { return {std::int32_t(std::uint32_t(a.v) - std::uint32_t(b.v))}; }
-    friend I operator|(I a, I b) { return {a.v | b.v}; }
-    friend I operator&(I a, I b) { return {a.v & b.v}; }
-    friend M operator>=(I a, I b) { return {a.v >= b.v}; }
+    friend SCANRAST_PASS_ATTR I operator+(I a, I b) { return {std::int32_t(std::uint32_t(a.v) + std::uint32_t(b.v))}; }
+    friend SCANRAST_PASS_ATTR I operator-(I a, I b) { return {std::int32_t(std::uint32_t(a.v) - std::uint32_t(b.v))}; }
+    friend SCANRAST_PASS_ATTR I operator|(I a, I b) { return {a.v | b.v}; }
+    friend SCANRAST_PASS_ATTR I operator&(I a, I b) { return {a.v & b.v}; }
+    friend SCANRAST_PASS_ATTR M operator>=(I a, I b) { return {a.v >= b.v}; }
     template <int S> I shl() const { return {std::int32_t(std::uint32_t(v) << S)}; }
     template <int S> I shr() const { return {v >> S}; }
 };
@@ -697,18 +653,18 @@ struct D {
     void store_rounded(std::int32_t* p) const {
         *p = (v >= -2147483648.0 && v < 2147483648.0) ? std::int32_t(std::nearbyint(v)) : INT32_MIN;
     }
-    friend D operator+(D a, D b) { return {a.v + b.v}; }
-    friend D operator-(D a, D b) { return {a.v - b.v}; }
-    friend D operator*(D a, D b) { return {a.v * b.v}; }
-    friend D operator-(D a) { return {-a.v}; }
-    friend std::uint32_t operator<(D a, D b) { return a.v < b.v ? 1u : 0u; }
-    friend std::uint32_t operator>(D a, D b) { return a.v > b.v ? 1u : 0u; }
+    friend SCANRAST_PASS_ATTR D operator+(D a, D b) { return {a.v + b.v}; }
+    friend SCANRAST_PASS_ATTR D operator-(D a, D b) { return {a.v - b.v}; }
+    friend SCANRAST_PASS_ATTR D operator*(D a, D b) { return {a.v * b.v}; }
+    friend SCANRAST_PASS_ATTR D operator-(D a) { return {-a.v}; }
+    friend SCANRAST_PASS_ATTR std::uint32_t operator<(D a, D b) { return a.v < b.v ? 1u : 0u; }
+    friend SCANRAST_PASS_ATTR std::uint32_t operator>(D a, D b) { return a.v > b.v ? 1u : 0u; }
 };
 inline D min(D a, D b) { return {b.v < a.v ? b.v : a.v}; }
 inline D max(D a, D b) { return {b.v > a.v ? b.v : a.v}; }
 #endif
 
-#if SCANRAST_SIMD_WIDTH != 16
+#if SCANRAST_PASS_WIDTH != 16
 // `width` records of six 32-bit values: record i (at dst + 24 i bytes)
 // holds lane i of rows[0..5].
 inline void store_records6(const F (&rows)[6], void* dst) {
@@ -731,7 +687,7 @@ inline void load_vec3(const float* p, F& x, F& y, F& z) {
 // popcount(lanes)); writes up to `width` words (out must have room for
 // them). Returns how many it kept.
 inline int compress_store(I v, std::uint32_t lanes, std::int32_t* out) {
-#if SCANRAST_SIMD_WIDTH == 16
+#if SCANRAST_PASS_WIDTH == 16
     // A compress in registers and a plain store: a compressing store to
     // memory is microcoded on some processors.
     _mm512_storeu_si512(out, _mm512_maskz_compress_epi32(__mmask16(lanes), v.v));
@@ -748,7 +704,7 @@ inline int compress_store(I v, std::uint32_t lanes, std::int32_t* out) {
 // each record: with AVX-512 two gathers of 8 word pairs (half the elements
 // of two word gathers, which cost per element) and a deinterleave.
 inline void gather_pair(const std::int32_t* base, I index, I& first, I& second) {
-#if SCANRAST_SIMD_WIDTH == 16
+#if SCANRAST_PASS_WIDTH == 16
     const __m512i lo = _mm512_i32gather_epi64(_mm512_castsi512_si256(index.v), base, 4);
     const __m512i hi = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(index.v, 1), base, 4);
     const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
@@ -763,7 +719,7 @@ inline void gather_pair(const std::int32_t* base, I index, I& first, I& second) 
 
 // Lanes a, b, c of `width` consecutive records of three int32 (index triples).
 inline void load_int3(const std::int32_t* p, I& a, I& b, I& c) {
-#if SCANRAST_SIMD_WIDTH == 16
+#if SCANRAST_PASS_WIDTH == 16
     F x, y, z;
     load_vec3(reinterpret_cast<const float*>(p), x, y, z);  // vector loads: any type may be read
     a = as_int(x), b = as_int(y), c = as_int(z);
@@ -845,24 +801,25 @@ inline F pow(F x, F y) {
 // log2 error times y plus the exp2 error); the tests hold pow to it.
 inline constexpr float pow_relative_error_bound = 2e-5f;
 
-}  // namespace scanrast::fast::simd
+}  // namespace scanrast::fast::SCANRAST_PASS_NS::simd
 
 namespace scanrast::detail {
 
 // The shared rules' integer operations for int32 lanes (see IntOps in
 // detail/numeric.hpp), lane by lane as for a scalar.
-template <> struct IntOps<fast::simd::I> {
-    using I = fast::simd::I;
-    using Mask = fast::simd::M;
+template <> struct IntOps<fast::SCANRAST_PASS_NS::simd::I> {
+    using I = fast::SCANRAST_PASS_NS::simd::I;
+    using Mask = fast::SCANRAST_PASS_NS::simd::M;
     static I splat(std::int32_t c) noexcept { return I::set1(c); }
-    static I min(I a, I b) noexcept { return fast::simd::min(a, b); }
-    static I max(I a, I b) noexcept { return fast::simd::max(a, b); }
+    static I min(I a, I b) noexcept { return fast::SCANRAST_PASS_NS::simd::min(a, b); }
+    static I max(I a, I b) noexcept { return fast::SCANRAST_PASS_NS::simd::max(a, b); }
     template <int S> static I shr(I a) noexcept { return a.template shr<S>(); }
     static Mask ge(I a, I b) noexcept { return a >= b; }
     static Mask both(Mask a, Mask b) noexcept { return a & b; }
     static Mask either(Mask a, Mask b) noexcept { return a | b; }
     static I select(Mask m, I a, I b) noexcept {
-        return fast::simd::as_int(fast::simd::select(m, fast::simd::as_float(a), fast::simd::as_float(b)));
+        return fast::SCANRAST_PASS_NS::simd::as_int(fast::SCANRAST_PASS_NS::simd::select(
+            m, fast::SCANRAST_PASS_NS::simd::as_float(a), fast::SCANRAST_PASS_NS::simd::as_float(b)));
     }
 };
 
@@ -871,4 +828,3 @@ template <> struct IntOps<fast::simd::I> {
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
-#endif  // SCANRAST_CXX20
