@@ -41,6 +41,58 @@ foreach(source IN LISTS SCANRAST_TEST_SOURCES)
 endforeach()
 
 # ---------------------------------------------------------------------------
+# The lane tests (fast_lanes_test, rules_test) call one pass's lane functions
+# directly: the one compiled for the build's flags (SSE2 by default). They are
+# built again for each other width, with the flags of that width and one pass
+# only: scalar always, AVX2 and AVX-512 when this machine runs them (the test
+# binary itself is compiled for them). The rest of the suite reaches every
+# width through the run-time choice (SCANRAST_SIMD_WIDTH in the environment).
+# ---------------------------------------------------------------------------
+set(_scanrast_lane_widths)
+if(SCANRAST_SIMD_WIDTH STREQUAL "" AND NOT SCANRAST_NATIVE AND NOT MSVC)
+  list(APPEND _scanrast_lane_widths "1:-DSCANRAST_SIMD_WIDTH=1")
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND EXISTS /proc/cpuinfo)
+    file(READ /proc/cpuinfo _scanrast_cpuinfo)
+    string(REGEX MATCH "flags[^\n]*" _scanrast_cpu_flags "${_scanrast_cpuinfo}")
+    set(_scanrast_cpu_flags " ${_scanrast_cpu_flags} ")
+    set(_avx2 TRUE)
+    foreach(_f IN ITEMS avx2 fma)
+      if(NOT _scanrast_cpu_flags MATCHES " ${_f} ")
+        set(_avx2 FALSE)
+      endif()
+    endforeach()
+    set(_avx512 ${_avx2})
+    foreach(_f IN ITEMS avx512f avx512bw avx512dq avx512vl avx512cd)
+      if(NOT _scanrast_cpu_flags MATCHES " ${_f} ")
+        set(_avx512 FALSE)
+      endif()
+    endforeach()
+    if(_avx2)
+      list(APPEND _scanrast_lane_widths "8:-mavx2|-mfma|-DSCANRAST_DISPATCH=0")
+    endif()
+    if(_avx512)
+      list(APPEND _scanrast_lane_widths
+        "16:-mavx512f|-mavx512bw|-mavx512dq|-mavx512vl|-mavx512cd|-mavx2|-mfma|-DSCANRAST_DISPATCH=0")
+    endif()
+  endif()
+endif()
+foreach(_lane_test IN ITEMS fast_lanes_test rules_test)
+  foreach(_entry IN LISTS _scanrast_lane_widths)
+    string(REGEX REPLACE ":.*" "" _w "${_entry}")
+    string(REGEX REPLACE "^[0-9]+:" "" _flags "${_entry}")
+    string(REPLACE "|" ";" _flags "${_flags}")
+    set(_name ${_lane_test}_w${_w})
+    get_target_property(_sources ${_lane_test} SOURCES)
+    add_executable(${_name} ${_sources})
+    target_include_directories(${_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_link_libraries(${_name} PRIVATE scanrast::scanrast scanrast_warnings scanrast_doctest_main doctest::doctest)
+    target_compile_options(${_name} PRIVATE ${_flags})
+    add_test(NAME ${_name} COMMAND ${_name} WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
+    set_tests_properties(${_name} PROPERTIES LABELS "unit")
+  endforeach()
+endforeach()
+
+# ---------------------------------------------------------------------------
 # Header self-containment: one generated translation unit per public header,
 # including that header (twice, to exercise the include guard) and nothing
 # else. Headers under io/ may use OpenImageIO; the others may not.

@@ -70,6 +70,12 @@ void run_bench(const std::vector<std::string>& names, int frames, int threads, s
     scanrast::Options options;
     options.path = path;
     options.threads = renderer.threads();
+    // Which of the fast path's compiled variants runs (stdout keeps the reference program's lines).
+    std::string runnable;
+    for (const int w : scanrast::available_simd_widths()) runnable += (runnable.empty() ? "" : " ") + std::to_string(w);
+    std::fprintf(stderr,
+                 "scanrast bench: simd=%s width=%d (this CPU and build run widths %s; SCANRAST_SIMD_WIDTH chooses)\n",
+                 renderer.simd_name(), renderer.simd_width(), runnable.c_str());
     for (const std::string& name : names) {
         const scanrast::Scene s = scanrast::make_scene(name);
         scanrast::Framebuffer fb(s.width, s.height);

@@ -26,7 +26,7 @@ namespace scanrast {
 // The row flip: memory holds rows top first, so window row y of a buffer
 // `height` rows high is memory row height - 1 - y. For scalar integers and
 // int32 lanes.
-template <class T> SCANRAST_RULE T memory_row(T height, T y) noexcept {
+template <class T> SCANRAST_RULE T memory_row(const T& height, const T& y) noexcept {
     return height - detail::IntOps<T>::splat(1) - y;
 }
 

@@ -58,7 +58,8 @@ enum class FrontFace { ccw, cw };
 // the triangle is counter-clockwise in window coordinates (y up). For any
 // type with + - * (64-bit integers, int32 or double lanes); exact for
 // snapped coordinates in 64 bits.
-template <class T> SCANRAST_RULE T signed_area2(T x0, T y0, T x1, T y1, T x2, T y2) noexcept {
+template <class T>
+SCANRAST_RULE T signed_area2(const T& x0, const T& y0, const T& x1, const T& y1, const T& x2, const T& y2) noexcept {
     return (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
 }
 
@@ -171,7 +172,7 @@ inline float window_depth(float z_ndc) noexcept { return std::clamp(z_ndc * 0.5f
 // edge (the interior, E > 0, towards +x: dE/dx = -dy > 0) or a bottom edge
 // (horizontal, the interior towards +y: dx > 0) owns them. For scalar
 // integers and int32 lanes.
-template <class T> SCANRAST_RULE T fill_rule_bias(T dx, T dy) noexcept {
+template <class T> SCANRAST_RULE T fill_rule_bias(const T& dx, const T& dy) noexcept {
     using O = detail::IntOps<T>;
     const T zero = O::splat(0), minus_one = O::splat(-1);
     const auto left = O::ge(minus_one, dy);                                                          // dy < 0
@@ -217,18 +218,20 @@ inline PixelRect intersect(const PixelRect& a, const PixelRect& b) noexcept {
 // [min, max] of its vertices' coordinates (1/256 pixel, pixel centres at
 // multiples of 256), from (min + 255) >> 8 to (max >> 8) + 1 exclusive
 // (v >> 8 is floor(v / 256)). For scalar integers and int32 lanes.
-template <class T> SCANRAST_RULE T first_pixel(T min) noexcept {
+template <class T> SCANRAST_RULE T first_pixel(const T& min) noexcept {
     using O = detail::IntOps<T>;
     return O::template shr<subpixel_bits>(min + O::splat(std::int32_t(subpixel_one - 1)));
 }
-template <class T> SCANRAST_RULE T end_pixel(T max) noexcept {
+template <class T> SCANRAST_RULE T end_pixel(const T& max) noexcept {
     using O = detail::IntOps<T>;
     return O::template shr<subpixel_bits>(max) + O::splat(1);
 }
 template <class T> struct PixelBounds {
     T x0, y0, x1, y1;  // [x0, x1) x [y0, y1)
 };
-template <class T> SCANRAST_RULE PixelBounds<T> pixel_bounds(T xa, T ya, T xb, T yb, T xc, T yc) noexcept {
+template <class T>
+SCANRAST_RULE PixelBounds<T> pixel_bounds(const T& xa, const T& ya, const T& xb, const T& yb, const T& xc,
+                                          const T& yc) noexcept {
     using O = detail::IntOps<T>;
     return {first_pixel(O::min(xa, O::min(xb, xc))), first_pixel(O::min(ya, O::min(yb, yc))),
             end_pixel(O::max(xa, O::max(xb, xc))), end_pixel(O::max(ya, O::max(yb, yc)))};

@@ -19,7 +19,9 @@
 // The shared rules (setup.hpp, framebuffer.hpp) are templates that the fast
 // path instantiates with its lane types inside target regions (see
 // fast/foreach_pass.hpp). A template defined outside a region gets no
-// instruction set, so it must be inlined into the lanes' code that calls it.
+// instruction set, so it must be inlined into the lanes' code that calls it;
+// and it takes lanes by reference: GCC notes (-Wpsabi, which no pragma
+// silences) a function without AVX that takes 32-byte lanes by value.
 #if defined(__GNUC__)
 #define SCANRAST_RULE [[gnu::always_inline]] constexpr
 #else
