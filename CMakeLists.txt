@@ -77,6 +77,7 @@ if(SCANRAST_IS_TOP_LEVEL)
 endif()
 
 include(GNUInstallDirs)
+include("${PROJECT_SOURCE_DIR}/cmake/scanrastCpuFeatures.cmake")
 
 # ---------------------------------------------------------------------------
 # The library: header-only, depends on glm (and the platform thread library).
@@ -179,7 +180,18 @@ if(SCANRAST_BUILD_TESTS OR SCANRAST_BUILD_EXAMPLES OR SCANRAST_BUILD_TOOLS OR SC
   if(NOT SCANRAST_SIMD_WIDTH STREQUAL "")
     target_compile_definitions(scanrast_warnings INTERFACE SCANRAST_SIMD_WIDTH=${SCANRAST_SIMD_WIDTH})
   else()
-    target_compile_definitions(scanrast_warnings INTERFACE SCANRAST_DISPATCH_SCALAR=1)
+    # Which passes each of scanrast's own targets compiles: the tests (target
+    # property SCANRAST_SCALAR_PASS) also the scalar one, to run the suite at
+    # every width; the AVX-512 pass only where this machine runs it, or in a
+    # target with SCANRAST_EVERY_PASS (tests/fast/dispatch_test, so that it
+    # always compiles): the others would only take build time.
+    scanrast_cpu_has_avx512(_scanrast_build_machine_avx512)
+    target_compile_definitions(scanrast_warnings INTERFACE
+      $<$<BOOL:$<TARGET_PROPERTY:SCANRAST_SCALAR_PASS>>:SCANRAST_DISPATCH_SCALAR=1>)
+    if(NOT _scanrast_build_machine_avx512)
+      target_compile_definitions(scanrast_warnings INTERFACE
+        $<$<NOT:$<BOOL:$<TARGET_PROPERTY:SCANRAST_EVERY_PASS>>>:SCANRAST_DISPATCH_SKIP_16>)
+    endif()
   endif()
 endif()
 
