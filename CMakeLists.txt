@@ -180,9 +180,10 @@ if(SCANRAST_BUILD_TESTS OR SCANRAST_BUILD_EXAMPLES OR SCANRAST_BUILD_TOOLS OR SC
   if(NOT SCANRAST_SIMD_WIDTH STREQUAL "")
     target_compile_definitions(scanrast_warnings INTERFACE SCANRAST_SIMD_WIDTH=${SCANRAST_SIMD_WIDTH})
   else()
-    # Which passes each of scanrast's own targets compiles: the tests (target
-    # property SCANRAST_SCALAR_PASS) also the scalar one, to run the suite at
-    # every width; the AVX-512 pass only where this machine runs it, or in a
+    # Which passes each of scanrast's own targets compiles: the tests, the
+    # fuzz replays and the command (target property SCANRAST_SCALAR_PASS) also
+    # the scalar one, to run the suite at every width; the AVX-512 pass only
+    # where this machine runs it, or in a
     # target with SCANRAST_EVERY_PASS (tests/fast/dispatch_test, so that it
     # always compiles): the others would only take build time.
     scanrast_cpu_has_avx512(_scanrast_build_machine_avx512)

@@ -6,7 +6,8 @@ endif()
 find_package(CLI11 CONFIG REQUIRED)
 
 add_executable(scanrast_tool scanrast.cpp)
-set_target_properties(scanrast_tool PROPERTIES OUTPUT_NAME scanrast)
+# With the scalar pass too: `SCANRAST_SIMD_WIDTH=1 scanrast bench` times it, and the tests run the command at every width.
+set_target_properties(scanrast_tool PROPERTIES OUTPUT_NAME scanrast SCANRAST_SCALAR_PASS ON)
 target_link_libraries(scanrast_tool PRIVATE
   scanrast::io
   scanrast_warnings

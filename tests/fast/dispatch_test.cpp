@@ -149,7 +149,7 @@ TEST_CASE("dispatch: SCANRAST_SIMD_WIDTH in the environment, as the scanrast com
         text << std::ifstream(err).rdbuf();
         return std::pair<int, std::string>{WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
     };
-    for (const int w : scanrast::available_simd_widths()) {
+    for (const int w : scanrast::available_simd_widths()) {  // the command has the tests' passes
         CAPTURE(w);
         const auto r = run("SCANRAST_SIMD_WIDTH=" + std::to_string(w));
         CHECK(r.first == 0);
@@ -159,10 +159,10 @@ TEST_CASE("dispatch: SCANRAST_SIMD_WIDTH in the environment, as the scanrast com
     const auto bad = run("SCANRAST_SIMD_WIDTH=seven");
     CHECK(bad.first == 2);
     CHECK(bad.second.find("SCANRAST_SIMD_WIDTH=seven is not 16, 8, 4 or 1") != std::string::npos);
-    if (!fast::cpu_runs(16)) {
+    if (!fast::cpu_runs(16)) {  // not compiled into the command, or compiled and refused
         const auto wide = run("SCANRAST_SIMD_WIDTH=16");
         CHECK(wide.first == 2);
-        CHECK(wide.second.find("needs AVX-512") != std::string::npos);
+        CHECK(wide.second.find("SCANRAST_SIMD_WIDTH=16: SIMD width 16 ") != std::string::npos);
     }
 }
 #endif

@@ -34,6 +34,7 @@ foreach(name IN LISTS SCANRAST_FUZZ_TARGETS)
   if(SCANRAST_BUILD_TESTS)
     add_executable(replay_${name} fuzz_${name}.cpp replay_main.cpp)
     target_link_libraries(replay_${name} PRIVATE scanrast::scanrast scanrast_warnings)
+    set_target_properties(replay_${name} PROPERTIES SCANRAST_SCALAR_PASS ON)  # replayed at every width
     add_test(NAME fuzz_corpus_${name} COMMAND replay_${name} "${seeds}")
     set_tests_properties(fuzz_corpus_${name} PROPERTIES LABELS "unit")
   endif()

@@ -1,6 +1,9 @@
-// A consumer of scanrast::io: draws a sphere, writes it as a PNG and reads
-// it back. Exits 0 when the file holds the framebuffer's pixels.
+// A consumer of scanrast::io, built with the consumer's default flags: draws
+// a sphere, writes it as a PNG and reads it back. Exits 0 when the file holds
+// the framebuffer's pixels and the fast path ran the widest SIMD variant the
+// CPU has (no -m flags needed for it).
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include <scanrast/io/image.hpp>
@@ -36,6 +39,20 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "the sphere covered no pixel\n");
         return 1;
     }
-    std::printf("%s: %d x %d, %d pixels lit, read back identical\n", path.c_str(), back.width(), back.height(), lit);
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+    const int widest = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                               __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
+                               __builtin_cpu_supports("avx512cd")
+                           ? 16
+                       : __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") ? 8
+                                                                                         : 4;
+    if (!std::getenv("SCANRAST_SIMD_WIDTH") && scanrast::simd_width() != widest) {  // unless one was asked for
+        std::fprintf(stderr, "the fast path ran %s (width %d), not the CPU's widest (%d)\n", scanrast::simd_name(),
+                     scanrast::simd_width(), widest);
+        return 1;
+    }
+#endif
+    std::printf("%s: %d x %d, %d pixels lit, read back identical, SIMD %s\n", path.c_str(), back.width(), back.height(),
+                lit, scanrast::simd_name());
     return 0;
 }
