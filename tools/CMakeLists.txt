@@ -20,3 +20,4 @@ endif()
 # Phong; 1 and 2 threads): a refactoring must leave its output unchanged.
 add_executable(scanrast_image_hashes image_hashes.cpp)
 target_link_libraries(scanrast_image_hashes PRIVATE scanrast::scanrast scanrast_warnings)
+set_target_properties(scanrast_image_hashes PROPERTIES SCANRAST_SCALAR_PASS ON)  # every width: SCANRAST_SIMD_WIDTH=1 too

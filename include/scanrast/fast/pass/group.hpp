@@ -152,7 +152,7 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
             M pass{ready};
             if (s.depth_test) {
                 const F stored{_mm512_mask_i32gather_ps(_mm512_setzero_ps(), ready, at.v, bt.depth, 4)};
-                pass = pass & depth_pass<Func>(zf, stored);
+                pass = pass & depth_pass<Func>(zf, stored, s.depth_func);
                 if (s.depth_write) _mm512_mask_i32scatter_ps(bt.depth, pass.m, at.v, zf.v, 4);
             }
             _mm512_mask_i32scatter_epi32(bt.colour, pass.m, at.v, rgba.v, 4);

@@ -12,9 +12,27 @@
 #endif
 
 namespace scanrast::fast::SCANRAST_PASS_NS {
-template <DepthFunc Func> inline simd::M depth_pass(simd::F incoming, simd::F stored) {
+// The rasterizers are compiled for the common depth functions (less,
+// lequal) and once more for the others, which compare by the state's
+// function at run time: each instance is a large function, compiled once
+// per SIMD pass, and the other five are rare.
+inline constexpr DepthFunc depth_func_of_state = static_cast<DepthFunc>(-1);
+
+template <DepthFunc Func> SCANRAST_LANE_INLINE simd::M depth_pass(simd::F incoming, simd::F stored, DepthFunc state) {
     using simd::M;
-    if constexpr (Func == DepthFunc::less)
+    if constexpr (Func == depth_func_of_state) {
+        switch (state) {
+            case DepthFunc::never: return depth_pass<DepthFunc::never>(incoming, stored, state);
+            case DepthFunc::less: return depth_pass<DepthFunc::less>(incoming, stored, state);
+            case DepthFunc::equal: return depth_pass<DepthFunc::equal>(incoming, stored, state);
+            case DepthFunc::lequal: return depth_pass<DepthFunc::lequal>(incoming, stored, state);
+            case DepthFunc::greater: return depth_pass<DepthFunc::greater>(incoming, stored, state);
+            case DepthFunc::notequal: return depth_pass<DepthFunc::notequal>(incoming, stored, state);
+            case DepthFunc::gequal: return depth_pass<DepthFunc::gequal>(incoming, stored, state);
+            case DepthFunc::always: break;
+        }
+        return depth_pass<DepthFunc::always>(incoming, stored, state);
+    } else if constexpr (Func == DepthFunc::less)
         return incoming < stored;
     else if constexpr (Func == DepthFunc::lequal)
         return incoming <= stored;
@@ -228,7 +246,7 @@ SCANRAST_LANE_INLINE void shade_lanes(const BandTarget& bt, const LanePlanes& p,
     M pass = cover;
     if (s.depth_test) {
         const F stored = load_lanes(bt.depth + at, cover, whole);
-        pass = pass & depth_pass<Func>(z, stored);
+        pass = pass & depth_pass<Func>(z, stored, s.depth_func);
         if (!pass.any()) return;
         if (s.depth_write) store_lanes(bt.depth + at, z, pass, whole, stored);
     }
@@ -260,7 +278,7 @@ SCANRAST_LANE_INLINE void tiny_tile(const PackedVertex& v0, const PackedVertex& 
     counts.fragments += unsigned(std::popcount(cover.bits()));
     M pass = cover;
     if (s.depth_test) {
-        pass = pass & depth_pass<Func>(z, F::load_rows(bt.depth + at, up, cover));
+        pass = pass & depth_pass<Func>(z, F::load_rows(bt.depth + at, up, cover), s.depth_func);
         if (!pass.any()) return;
         if (s.depth_write) z.store_rows(bt.depth + at, up, pass);
     }
@@ -397,7 +415,7 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
             if (depth_test) {
                 const F z = simd::clamp01(simd::fmadd(k, step[0], at[0]));
                 const F stored = load_lanes(depth + x, cover, whole);
-                pass = pass & depth_pass<Func>(z, stored);
+                pass = pass & depth_pass<Func>(z, stored, s.depth_func);
                 if (!pass.any()) continue;
                 if (depth_write) store_lanes(depth + x, z, pass, whole, stored);
             }
@@ -499,22 +517,15 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
     return counts;
 }
 
-// Calls f(std::integral_constant<DepthFunc, func>{}) for the state's depth
-// function (always when the test is off): each depth function gets its own
-// instance of the inner loops, with the comparison fixed.
+// Calls f(std::integral_constant<DepthFunc, func>{}) with the state's depth
+// function where the rasterizers have an instance for it (less, lequal),
+// else with depth_func_of_state (the test off included: the loops check
+// s.depth_test before any comparison).
 template <class Fn> SCANRAST_LANE_INLINE decltype(auto) with_depth_func(const RasterState& s, Fn&& f) {
     using D = DepthFunc;
-    switch (s.depth_test ? s.depth_func : D::always) {
-        case D::never: return f(std::integral_constant<D, D::never>{});
-        case D::less: return f(std::integral_constant<D, D::less>{});
-        case D::equal: return f(std::integral_constant<D, D::equal>{});
-        case D::lequal: return f(std::integral_constant<D, D::lequal>{});
-        case D::greater: return f(std::integral_constant<D, D::greater>{});
-        case D::notequal: return f(std::integral_constant<D, D::notequal>{});
-        case D::gequal: return f(std::integral_constant<D, D::gequal>{});
-        case D::always: break;
-    }
-    return f(std::integral_constant<D, D::always>{});
+    if (s.depth_test && s.depth_func == D::less) return f(std::integral_constant<D, D::less>{});
+    if (s.depth_test && s.depth_func == D::lequal) return f(std::integral_constant<D, D::lequal>{});
+    return f(std::integral_constant<D, depth_func_of_state>{});
 }
 
 inline bool rasterize_tiny(const PackedVertex& v0, const PackedVertex& v1, const PackedVertex& v2, const RasterState& s,
