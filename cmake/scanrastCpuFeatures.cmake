@@ -18,11 +18,11 @@ function(_scanrast_cpu_has out_var)
 endfunction()
 
 function(scanrast_cpu_has_avx2 out_var)
-  _scanrast_cpu_has(result avx2 fma)
+  _scanrast_cpu_has(result avx2 fma bmi1 bmi2 popcnt)
   set(${out_var} ${result} PARENT_SCOPE)
 endfunction()
 
 function(scanrast_cpu_has_avx512 out_var)
-  _scanrast_cpu_has(result avx2 fma avx512f avx512bw avx512dq avx512vl avx512cd)
+  _scanrast_cpu_has(result avx2 fma bmi1 bmi2 popcnt avx512f avx512bw avx512dq avx512vl avx512cd)
   set(${out_var} ${result} PARENT_SCOPE)
 endfunction()

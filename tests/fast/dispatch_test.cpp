@@ -97,7 +97,8 @@ TEST_CASE("dispatch: a width that is not one, not compiled in or not run by this
         CAPTURE(w);
         if (fast::cpu_runs(w)) continue;
         const std::string e = error_of(scanrast::set_simd_width, w);
-        CHECK(e.find(w == 16 ? "needs AVX-512 F, BW, DQ, VL and CD" : "needs AVX2 and FMA") != std::string::npos);
+        CHECK(e.find(w == 16 ? "needs AVX-512 F, BW, DQ, VL and CD" : "needs AVX2, FMA, BMI1, BMI2 and POPCNT") !=
+              std::string::npos);
         CHECK_THROWS_AS(scanrast::Renderer(1, w), scanrast::error);
     }
     CHECK(scanrast::simd_width() == before);  // a refused width changes nothing

@@ -35,14 +35,14 @@
 #define SCANRAST_PASS_AVX512VL 1
 #define SCANRAST_PASS_AVX512BW 1
 #define SCANRAST_PASS_AVX512CD 1
-#define SCANRAST_PASS_ATTR __attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,avx512cd,avx2,fma")))
+#define SCANRAST_PASS_ATTR __attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,avx512cd,avx2,fma,bmi,bmi2,popcnt")))
 #if SCANRAST_STATIC_WIDTH < 16
 #if defined(__clang__)
-#pragma clang attribute push(__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,avx512cd,avx2,fma"))), \
+#pragma clang attribute push(__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,avx512cd,avx2,fma,bmi,bmi2,popcnt"))), \
                              apply_to = function)
 #else
 #pragma GCC push_options
-#pragma GCC target("avx512f,avx512bw,avx512dq,avx512vl,avx512cd,avx2,fma")
+#pragma GCC target("avx512f,avx512bw,avx512dq,avx512vl,avx512cd,avx2,fma,bmi,bmi2,popcnt")
 #endif
 #endif
 #include SCANRAST_PASS_INCLUDE
@@ -67,13 +67,13 @@
 #define SCANRAST_PASS_AVX512VL 0
 #define SCANRAST_PASS_AVX512BW 0
 #define SCANRAST_PASS_AVX512CD 0
-#define SCANRAST_PASS_ATTR __attribute__((target("avx2,fma")))
+#define SCANRAST_PASS_ATTR __attribute__((target("avx2,fma,bmi,bmi2,popcnt")))
 #if SCANRAST_STATIC_WIDTH < 8
 #if defined(__clang__)
-#pragma clang attribute push(__attribute__((target("avx2,fma"))), apply_to = function)
+#pragma clang attribute push(__attribute__((target("avx2,fma,bmi,bmi2,popcnt"))), apply_to = function)
 #else
 #pragma GCC push_options
-#pragma GCC target("avx2,fma")
+#pragma GCC target("avx2,fma,bmi,bmi2,popcnt")
 #endif
 #endif
 #include SCANRAST_PASS_INCLUDE

@@ -7,8 +7,9 @@
 // (fast/dispatch.hpp). No -m flags are needed on the consumer's side.
 //
 //   width  namespace  instruction set
-//   16     avx512     AVX-512 F, BW, DQ, VL, CD (with AVX2 and FMA)
-//    8     avx2       AVX2 and FMA
+//   16     avx512     AVX-512 F, BW, DQ, VL, CD (with the avx2 pass's)
+//    8     avx2       AVX2, FMA, BMI1, BMI2 and POPCNT (every AVX2 CPU has
+//                     the last three; without them std::popcount is a call)
 //    4     sse2       SSE2 (every x86-64 CPU)
 //    1     scalar     none
 //
@@ -32,11 +33,16 @@
 #include <cstdint>
 
 // The width the compiler targets: what one pass would be built for without
-// target attributes.
-#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512DQ__) && defined(__AVX512VL__) && \
-    defined(__AVX512CD__) && defined(__AVX2__) && defined(__FMA__)
+// target attributes (every feature of the pass enabled by the flags).
+#if defined(__AVX2__) && defined(__FMA__) && defined(__BMI__) && defined(__BMI2__) && defined(__POPCNT__)
+#define SCANRAST_TARGET_AVX2 1
+#else
+#define SCANRAST_TARGET_AVX2 0
+#endif
+#if SCANRAST_TARGET_AVX2 && defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512DQ__) && \
+    defined(__AVX512VL__) && defined(__AVX512CD__)
 #define SCANRAST_TARGET_WIDTH 16
-#elif defined(__AVX2__) && defined(__FMA__)
+#elif SCANRAST_TARGET_AVX2
 #define SCANRAST_TARGET_WIDTH 8
 #elif defined(__SSE2__) || defined(_M_X64)
 #define SCANRAST_TARGET_WIDTH 4
@@ -87,7 +93,7 @@
 #error "SCANRAST_SIMD_WIDTH must be 16, 8, 4 or 1"
 #elif SCANRAST_SIMD_WIDTH > SCANRAST_TARGET_WIDTH
 #error \
-    "SCANRAST_SIMD_WIDTH is wider than the compiler targets (16 needs AVX-512 F/BW/DQ/VL/CD, 8 AVX2 and FMA: -march=...)"
+    "SCANRAST_SIMD_WIDTH is wider than the compiler targets (8 needs AVX2, FMA, BMI1, BMI2 and POPCNT, 16 also AVX-512 F/BW/DQ/VL/CD: -march=...)"
 #endif
 #define SCANRAST_STATIC_WIDTH SCANRAST_SIMD_WIDTH
 #else
@@ -138,9 +144,10 @@ inline bool cpu_runs(int width) noexcept {
         case 16:
             return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
                    __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
-                   __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx2") &&
-                   __builtin_cpu_supports("fma");
-        case 8: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+                   __builtin_cpu_supports("avx512cd") && cpu_runs(8);
+        case 8:
+            return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&
+                   __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt");
         case 4: return true;  // x86-64's baseline
         case 1: return true;
         default: return false;
@@ -154,8 +161,8 @@ inline bool cpu_runs(int width) noexcept {
 // What a pass needs of the CPU, for messages.
 inline const char* pass_requirement(int width) noexcept {
     switch (width) {
-        case 16: return "AVX-512 F, BW, DQ, VL and CD";
-        case 8: return "AVX2 and FMA";
+        case 16: return "AVX-512 F, BW, DQ, VL and CD, AVX2, FMA, BMI1, BMI2 and POPCNT";
+        case 8: return "AVX2, FMA, BMI1, BMI2 and POPCNT";
         case 4: return "SSE2";
         default: return "nothing";
     }
