@@ -73,6 +73,8 @@ if(MODE STREQUAL "cxx17")
   string(REPLACE "|" ";" compilers "${CXX_COMPILER}")
   file(GLOB_RECURSE headers RELATIVE "${SCANRAST_SOURCE_DIR}/include"
     "${SCANRAST_SOURCE_DIR}/include/scanrast/*.hpp")
+  # Not headers to include alone: the fast path's per-pass bodies and the pass loop that compiles them.
+  list(FILTER headers EXCLUDE REGEX "scanrast/fast/pass/|foreach_pass\\.hpp$")
   list(SORT headers)
   foreach(cxx IN LISTS compilers)
     foreach(header IN LISTS headers)

@@ -27,7 +27,7 @@
 #if SCANRAST_CXX20
 #if !defined(SCANRAST_PASS_INCLUDE)
 #error "define SCANRAST_PASS_INCLUDE (the header to compile per pass) before including fast/foreach_pass.hpp"
-#endif
+#else
 
 #if SCANRAST_PASS_BUILT_16
 #define SCANRAST_PASS_WIDTH 16
@@ -126,4 +126,5 @@
 #endif
 
 #undef SCANRAST_PASS_INCLUDE
+#endif  // defined(SCANRAST_PASS_INCLUDE)
 #endif  // SCANRAST_CXX20
