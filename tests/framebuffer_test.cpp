@@ -1,6 +1,8 @@
 // The framebuffer (framebuffer.hpp): the 8-bit conversion, clearing,
 // window coordinates against memory rows (window y = 0 is the last memory
-// row), the size limits, and the float format.
+// row), the size limits, the three formats (RGBA8, BGRA8, RGBA32F), and
+// views over the caller's memory: their layout, guard bytes, and the views
+// that are refused.
 
 #include <doctest/doctest.h>
 
@@ -12,12 +14,15 @@
 
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <span>
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -174,25 +179,198 @@ TEST_CASE("Framebuffer: every size from 1 to max_framebuffer_size; any other thr
     }
 }
 
-TEST_CASE("FramebufferF: float colour, stored saturated; store_colour and load_colour of both formats") {
+TEST_CASE("FramebufferF: float colour, not clamped (HDR values kept), NaN stored as 0; store and load of each format") {
     FramebufferF fb(2, 2);
     fb.clear(glm::vec4(0.3f, 1.5f, -0.5f, 0.7f), 0.0f);
-    CHECK(fb.colour(1, 1) == glm::vec4(0.3f, 1.0f, 0.0f, 0.7f));  // exact, not rounded to 8 bits
-    CHECK(fb.read(0, 1) == glm::vec4(0.3f, 1.0f, 0.0f, 0.7f));
+    CHECK(fb.colour(1, 1) == glm::vec4(0.3f, 1.5f, -0.5f, 0.7f));  // exact, neither rounded nor clamped
+    CHECK(fb.read(0, 1) == glm::vec4(0.3f, 1.5f, -0.5f, 0.7f));
     CHECK(fb.depth(0, 0) == 0.0f);
 
+    const float inf = std::numeric_limits<float>::infinity();
     glm::vec4 f{};
     scanrast::store_colour(f, glm::vec4(std::numeric_limits<float>::quiet_NaN(), 2.0f, 0.25f, -3.0f));
-    CHECK(f == glm::vec4(0.0f, 1.0f, 0.25f, 0.0f));  // NaN to 0, as to_unorm8
+    CHECK(f == glm::vec4(0.0f, 2.0f, 0.25f, -3.0f));  // NaN to 0, as to_unorm8; nothing else changed
+    scanrast::store_colour(f, glm::vec4(inf, -inf, 1e30f, -0.0f));
+    CHECK(f == glm::vec4(inf, -inf, 1e30f, 0.0f));
     Rgba8 p{};
     scanrast::store_colour(p, glm::vec4(0.3f, 0.7f, 0.5f, 1.0f));
     CHECK(p == Rgba8{unorm8_oracle(0.3f), unorm8_oracle(0.7f), unorm8_oracle(0.5f), 255});
     CHECK(scanrast::load_colour(Rgba8{0, 51, 255, 102}) == glm::vec4(0.0f, 0.2f, 1.0f, 0.4f));
     CHECK(scanrast::load_colour(f) == f);
-    // Every byte survives load_colour and store_colour.
+    // BGRA8: the same bytes as RGBA8 with R and B swapped in memory.
+    scanrast::Bgra8 q{};
+    scanrast::store_colour(q, glm::vec4(0.3f, 0.7f, 0.5f, 1.5f));
+    CHECK(q == scanrast::Bgra8{unorm8_oracle(0.5f), unorm8_oracle(0.7f), unorm8_oracle(0.3f), 255});
+    unsigned char bytes[4];
+    std::memcpy(bytes, &q, 4);
+    CHECK(int(bytes[0]) == unorm8_oracle(0.5f));  // B first
+    CHECK(int(bytes[2]) == unorm8_oracle(0.3f));
+    CHECK(scanrast::load_colour(scanrast::Bgra8{255, 51, 0, 102}) == glm::vec4(0.0f, 0.2f, 1.0f, 0.4f));
+    // Every byte survives load_colour and store_colour, in both 8-bit formats.
     for (int v = 0; v < 256; ++v) {
-        Rgba8 q{};
-        scanrast::store_colour(q, scanrast::load_colour(Rgba8{std::uint8_t(v), 0, 0, 0}));
-        CHECK(int(q.r) == v);
+        Rgba8 r8{};
+        scanrast::store_colour(r8, scanrast::load_colour(Rgba8{std::uint8_t(v), 0, 0, 0}));
+        CHECK(int(r8.r) == v);
+        scanrast::Bgra8 b8{};
+        scanrast::store_colour(b8, scanrast::load_colour(scanrast::Bgra8{0, 0, std::uint8_t(v), 0}));
+        CHECK(int(b8.r) == v);
     }
+}
+
+TEST_CASE("pixel formats: sizes, names, and each owned framebuffer's format") {
+    using scanrast::PixelFormat;
+    CHECK(scanrast::pixel_bytes(PixelFormat::rgba8) == 4);
+    CHECK(scanrast::pixel_bytes(PixelFormat::bgra8) == 4);
+    CHECK(scanrast::pixel_bytes(PixelFormat::rgba32f) == 16);
+    CHECK(scanrast::pixel_bytes(PixelFormat(7)) == 0);
+    CHECK(scanrast::format_name(PixelFormat::bgra8) == "bgra8");
+    CHECK(scanrast::format_name(PixelFormat(7)) == "unknown (7)");
+    CHECK(Framebuffer::format == PixelFormat::rgba8);
+    CHECK(scanrast::FramebufferBgra8::format == PixelFormat::bgra8);
+    CHECK(FramebufferF::format == PixelFormat::rgba32f);
+}
+
+namespace {
+
+// A view of W x H pixels in a buffer with `guard` bytes of 0xA5 before the
+// first row, between rows (stride - row bytes) and after the last, its first
+// pixel at an odd address.
+struct GuardedView {
+    std::vector<std::byte> memory;
+    std::size_t begin = 0, row_bytes = 0;
+    scanrast::ColourView colour;
+    scanrast::DepthView depth;
+
+    static constexpr std::byte fill{0xA5};
+    GuardedView(int w, int h, scanrast::PixelFormat f, std::ptrdiff_t stride, std::ptrdiff_t depth_stride) {
+        const std::size_t guard = 13;
+        row_bytes = std::size_t(w) * std::size_t(scanrast::pixel_bytes(f));
+        const std::size_t colour_bytes = std::size_t(stride) * std::size_t(h - 1) + row_bytes;
+        const std::size_t depth_bytes = std::size_t(depth_stride) * std::size_t(h - 1) + std::size_t(w) * 4;
+        memory.assign(guard + colour_bytes + guard + depth_bytes + guard, fill);
+        begin = guard;
+        colour = {memory.data() + guard, w, h, stride, f};
+        depth = {memory.data() + guard + colour_bytes + guard, w, h, depth_stride};
+    }
+    // Every byte outside the pixels (and depth values) is still 0xA5.
+    int touched_guard_bytes() const {
+        std::vector<bool> inside(memory.size(), false);
+        const auto mark = [&](const void* data, std::ptrdiff_t stride, int h, std::size_t row) {
+            const std::size_t at = std::size_t(static_cast<const std::byte*>(data) - memory.data());
+            for (int r = 0; r < h; ++r)
+                for (std::size_t i = 0; i < row; ++i) inside[at + std::size_t(r) * std::size_t(stride) + i] = true;
+        };
+        mark(colour.data, colour.stride_bytes, colour.height, row_bytes);
+        mark(depth.data, depth.stride_bytes, depth.height, std::size_t(depth.width) * 4);
+        int n = 0;
+        for (std::size_t i = 0; i < memory.size(); ++i) n += !inside[i] && memory[i] != fill;
+        return n;
+    }
+    scanrast::FramebufferView view() const { return {colour, depth}; }
+};
+
+}  // namespace
+
+TEST_CASE("ColourView and DepthView: rows top first at the stride, odd strides and addresses, guard bytes untouched") {
+    using scanrast::PixelFormat;
+    const int W = 5, H = 3;
+    for (const PixelFormat f : {PixelFormat::rgba8, PixelFormat::bgra8, PixelFormat::rgba32f}) {
+        CAPTURE(scanrast::format_name(f));
+        const std::ptrdiff_t stride = W * scanrast::pixel_bytes(f) + 7, depth_stride = W * 4 + 3;  // odd
+        GuardedView g(W, H, f, stride, depth_stride);
+        REQUIRE(reinterpret_cast<std::uintptr_t>(g.colour.data) % 2 == 1);
+        const scanrast::FramebufferView v = g.view();
+        REQUIRE_NOTHROW(scanrast::validate(v));
+        v.clear(glm::vec4(0.2f, 0.4f, 0.6f, 0.8f), 0.5f);
+        CHECK(g.touched_guard_bytes() == 0);
+        // Window row y is memory row H - 1 - y, at byte (H - 1 - y) x stride.
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                v.colour.write(x, y, glm::vec4(float(x) / 8.0f, float(y) / 4.0f, 1.0f, 0.5f));
+                v.depth.write(x, y, float(10 * y + x));
+            }
+        CHECK(g.touched_guard_bytes() == 0);
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                CAPTURE(x);
+                CAPTURE(y);
+                const std::byte* px = g.memory.data() + g.begin + std::size_t(H - 1 - y) * std::size_t(stride) +
+                                      std::size_t(x) * std::size_t(scanrast::pixel_bytes(f));
+                CHECK(v.colour.pixel(x, y) == px);
+                const glm::vec4 want(float(x) / 8.0f, float(y) / 4.0f, 1.0f, 0.5f);
+                if (f == PixelFormat::rgba32f) {
+                    glm::vec4 got;
+                    std::memcpy(&got, px, 16);
+                    CHECK(got == want);
+                    CHECK(v.colour.read(x, y) == want);
+                } else {
+                    const Rgba8 w8 = scanrast::to_rgba8(want);
+                    const int r = f == PixelFormat::rgba8 ? 0 : 2, b = 2 - r;
+                    CHECK(int(px[r]) == w8.r);
+                    CHECK(int(px[1]) == w8.g);
+                    CHECK(int(px[b]) == w8.b);
+                    CHECK(int(px[3]) == w8.a);
+                    CHECK(v.colour.read(x, y) == scanrast::load_colour(w8));
+                }
+                CHECK(v.depth.read(x, y) == float(10 * y + x));
+            }
+    }
+}
+
+TEST_CASE("BasicFramebuffer::view(): the same memory, stride width x pixel bytes, each format") {
+    const auto check = [](auto& fb, scanrast::PixelFormat f, std::size_t bytes) {
+        const scanrast::FramebufferView v = fb.view();
+        CHECK(v.colour.data == static_cast<void*>(fb.colour_pixels().data()));
+        CHECK(v.colour.format == f);
+        CHECK(v.colour.width == fb.width());
+        CHECK(v.colour.height == fb.height());
+        CHECK(v.colour.stride_bytes == std::ptrdiff_t(std::size_t(fb.width()) * bytes));
+        CHECK(v.depth.data == static_cast<void*>(fb.depth_values().data()));
+        CHECK(v.depth.stride_bytes == fb.width() * 4);
+        CHECK_NOTHROW(scanrast::validate(v));
+        v.colour.write(2, 1, glm::vec4(0.0f, 1.0f, 0.5f, 1.0f));
+        v.depth.write(2, 1, 0.25f);
+        CHECK(fb.read(2, 1) == v.colour.read(2, 1));
+        CHECK(fb.depth(2, 1) == 0.25f);
+        CHECK(v.colour.read(2, 1).g == 1.0f);
+    };
+    Framebuffer a(4, 3);
+    scanrast::FramebufferBgra8 b(4, 3);
+    FramebufferF c(4, 3);
+    check(a, scanrast::PixelFormat::rgba8, 4);
+    check(b, scanrast::PixelFormat::bgra8, 4);
+    check(c, scanrast::PixelFormat::rgba32f, 16);
+    CHECK(b.colour(2, 1) == scanrast::Bgra8{128, 255, 0, 255});
+}
+
+TEST_CASE("validate(view): a view that cannot be drawn into is refused, naming what is wrong") {
+    using scanrast::ColourView;
+    using scanrast::DepthView;
+    using scanrast::FramebufferView;
+    using scanrast::PixelFormat;
+    std::vector<std::byte> mem(4096);
+    void* p = mem.data();
+    const auto refused = [](const FramebufferView& v, const char* message) {
+        CAPTURE(message);
+        CHECK_THROWS_WITH_AS(scanrast::validate(v), doctest::Contains(message), scanrast::error);
+    };
+    const ColourView good{p, 8, 4, 32, PixelFormat::rgba8};
+    CHECK_NOTHROW(scanrast::validate(FramebufferView{good}));  // no depth buffer: taken
+    CHECK_NOTHROW(scanrast::validate(FramebufferView{good, DepthView{p, 8, 4, 33}}));
+    CHECK_NOTHROW(scanrast::validate(ColourView{p, 8, 4, 33, PixelFormat::rgba8}));
+    CHECK_NOTHROW(scanrast::validate(ColourView{p, 1, 1, 16, PixelFormat::rgba32f}));
+    refused({ColourView{nullptr, 8, 4, 32, PixelFormat::rgba8}}, "colour view pointer is null");
+    refused({ColourView{p, 0, 4, 32, PixelFormat::rgba8}}, "colour view size 0x4 is outside 1x1 .. 16384x16384");
+    refused({ColourView{p, 8, -1, 32, PixelFormat::rgba8}}, "colour view size 8x-1 is outside");
+    refused({ColourView{p, 16385, 1, 65540, PixelFormat::rgba8}}, "colour view size 16385x1 is outside");
+    refused({ColourView{p, 8, 4, 31, PixelFormat::rgba8}},
+            "colour view row stride 31 bytes is less than its width 8 x 4 bytes per pixel");
+    refused({ColourView{p, 8, 4, 127, PixelFormat::rgba32f}},
+            "colour view row stride 127 bytes is less than its width 8 x 16 bytes per pixel");
+    refused({ColourView{p, 8, 4, -32, PixelFormat::rgba8}}, "colour view row stride -32 bytes is less than");
+    refused({ColourView{p, 8, 4, PTRDIFF_MAX / 2, PixelFormat::rgba8}}, "is too large for 4 rows");
+    refused({ColourView{p, 8, 4, 32, PixelFormat(3)}}, "colour view format unknown (3) is not rgba8, bgra8 or rgba32f");
+    refused({good, DepthView{p, 8, 3, 32}}, "depth view size 8x3 differs from the colour view's 8x4");
+    refused({good, DepthView{p, 8, 4, 31}}, "depth view row stride 31 bytes is less than its width 8 x 4");
+    refused({good, DepthView{p, 0, 4, 32}}, "depth view size 0x4 is outside");
 }

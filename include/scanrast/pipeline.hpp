@@ -27,13 +27,31 @@
 namespace scanrast {
 
 namespace detail {
+// Path::fast draws owned RGBA8 framebuffers; another target is refused
+// rather than drawn more slowly than asked.
+[[noreturn]] inline void refuse_fast_target(const std::string& target) {
+    throw error(target +
+                " is drawn by Path::reference only (Path::fast draws owned RGBA8 framebuffers); set "
+                "Options::path to Path::reference");
+}
+
 // Clip-space input on the path the options pick: the fast path takes the
 // default shader only (its fragment stage is built in); the reference any.
+// Float framebuffers go to the reference whatever the path.
 template <class Colour, class Shader> bool clip_input_on_fast_path(const Options& o) {
     if (o.path != Path::fast) return false;
     if constexpr (!std::is_same_v<Shader, InterpolatedColour>)
         throw error("a custom shader runs on Path::reference only (set Options::path)");
-    return std::is_same_v<Colour, Rgba8>;
+    if constexpr (std::is_same_v<Colour, Bgra8>) refuse_fast_target("a bgra8 framebuffer");
+    if constexpr (!std::is_same_v<Colour, Rgba8>) return false;
+    require_fast_path(o);
+    return true;
+}
+
+// A view: checked, and drawn by the reference only (until the fast path takes views).
+inline void check_view_target(const FramebufferView& fb, const Options& o) {
+    validate(fb);
+    if (o.path == Path::fast) refuse_fast_target("a framebuffer view (" + format_name(fb.colour.format) + ")");
 }
 }  // namespace detail
 
@@ -41,9 +59,10 @@ template <class Colour, class Shader> bool clip_input_on_fast_path(const Options
 // vertex stage's output, or any other). Throws scanrast::error for a bad
 // index list or viewport, before any pixel changes. Path::fast (the
 // default) draws RGBA8 framebuffers with Options::threads threads; it takes
-// vertex colours in [0, 1] with alpha 1 and the default shader only, and
-// throws scanrast::error for others (Path::reference takes any). Float
-// framebuffers are drawn by the reference whatever Options::path asks.
+// vertex colours in [0, 1] with alpha 1, the default shader, no blending and
+// every channel written, and throws scanrast::error for others, and for a
+// BGRA8 framebuffer (Path::reference takes all of them). Float framebuffers
+// are drawn by the reference whatever Options::path asks.
 template <class Colour, class Shader = InterpolatedColour>
 Stats draw_indexed(BasicFramebuffer<Colour>& fb, std::span<const ClipVertex> vertices,
                    std::span<const std::uint32_t> indices, const Options& options = {}, Shader shade = {}) {
@@ -51,34 +70,78 @@ Stats draw_indexed(BasicFramebuffer<Colour>& fb, std::span<const ClipVertex> ver
     if (detail::clip_input_on_fast_path<Colour, Shader>(options))
         if constexpr (std::is_same_v<Colour, Rgba8>) return fast::draw_clip(fb, vertices, indices, false, options);
     const detail::TriangleContext ctx = detail::triangle_context(options, fb.width(), fb.height());
+    return detail::draw_assembled(fb.view(), ctx, vertices, indices, shade);
+}
+
+// The same into a view over the caller's memory, on Path::reference (a
+// view on Path::fast is refused with scanrast::error, as is a bad view:
+// validate(FramebufferView)).
+template <class Shader = InterpolatedColour>
+Stats draw_indexed(const FramebufferView& fb, std::span<const ClipVertex> vertices,
+                   std::span<const std::uint32_t> indices, const Options& options = {}, Shader shade = {}) {
+    detail::check_view_target(fb, options);
+    validate_indices(indices, vertices.size());
+    const detail::TriangleContext ctx = detail::triangle_context(options, fb.width(), fb.height());
     return detail::draw_assembled(fb, ctx, vertices, indices, shade);
 }
+
+namespace detail {
+template <class Shader>
+Stats draw_triangle_list(const FramebufferView& fb, std::span<const ClipVertex> vertices, const Options& options,
+                         Shader& shade) {
+    const TriangleContext ctx = triangle_context(options, fb.width(), fb.height());
+    Stats stats;
+    for (std::size_t i = 0; i < vertices.size(); i += 3)
+        draw_triangle(fb, ctx, vertices[i], vertices[i + 1], vertices[i + 2], shade, stats);
+    return stats;
+}
+inline void check_triangle_list(std::span<const ClipVertex> vertices) {
+    if (vertices.size() % 3 != 0)
+        throw error("vertex count " + std::to_string(vertices.size()) + " is not a multiple of 3");
+}
+}  // namespace detail
 
 // Draws a triangle list of clip-space vertices (every three one triangle),
 // on the path Options::path picks, as draw_indexed does.
 template <class Colour, class Shader = InterpolatedColour>
 Stats draw_triangles(BasicFramebuffer<Colour>& fb, std::span<const ClipVertex> vertices, const Options& options = {},
                      Shader shade = {}) {
-    if (vertices.size() % 3 != 0)
-        throw error("vertex count " + std::to_string(vertices.size()) + " is not a multiple of 3");
+    detail::check_triangle_list(vertices);
     if (detail::clip_input_on_fast_path<Colour, Shader>(options))
         if constexpr (std::is_same_v<Colour, Rgba8>) return fast::draw_clip(fb, vertices, {}, true, options);
-    const detail::TriangleContext ctx = detail::triangle_context(options, fb.width(), fb.height());
-    Stats stats;
-    for (std::size_t i = 0; i < vertices.size(); i += 3)
-        detail::draw_triangle(fb, ctx, vertices[i], vertices[i + 1], vertices[i + 2], shade, stats);
-    return stats;
+    return detail::draw_triangle_list(fb.view(), vertices, options, shade);
+}
+
+template <class Shader = InterpolatedColour>
+Stats draw_triangles(const FramebufferView& fb, std::span<const ClipVertex> vertices, const Options& options = {},
+                     Shader shade = {}) {
+    detail::check_view_target(fb, options);
+    detail::check_triangle_list(vertices);
+    return detail::draw_triangle_list(fb, vertices, options, shade);
 }
 
 // Draws a lit mesh: the whole pipeline. Returns what happened to the
 // triangles. Path::fast (the default) runs with Options::threads threads on
 // workers kept from call to call (fast::thread_renderer: one Renderer per
 // calling thread, its workers live until that thread exits). It draws into
-// RGBA8 framebuffers; float ones are drawn by the reference whatever
+// RGBA8 framebuffers without blending or a colour mask and refuses those and
+// BGRA8 framebuffers; float ones are drawn by the reference whatever
 // Options::path asks.
 template <class Colour> Stats draw(BasicFramebuffer<Colour>& fb, const Mesh& mesh, const Pipeline& p) {
-    if constexpr (std::is_same_v<Colour, Rgba8>)
-        if (p.options.path == Path::fast) return fast::draw(fb, mesh, p);
+    if (p.options.path == Path::fast) {
+        if constexpr (std::is_same_v<Colour, Rgba8>) {
+            detail::require_fast_path(p.options);
+            return fast::draw(fb, mesh, p);
+        }
+        if constexpr (std::is_same_v<Colour, Bgra8>) detail::refuse_fast_target("a bgra8 framebuffer");
+    }
+    return detail::draw_reference(fb.view(), mesh, p);
+}
+
+// A lit mesh into a view over the caller's memory, on Path::reference (a
+// view on Path::fast is refused, as is a bad view).
+inline Stats draw(const FramebufferView& fb, const Mesh& mesh, const Pipeline& p) {
+    detail::check_view_target(fb, p.options);
     return detail::draw_reference(fb, mesh, p);
 }
 

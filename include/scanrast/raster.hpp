@@ -1,7 +1,7 @@
 #pragma once
 // Scanline rasterization: for every row the exact span of covered pixels
 // from the integer edge functions, then the span loop: barycentric
-// coordinates -> depth test -> colour -> write.
+// coordinates -> depth test -> colour -> blend and write (blend.hpp).
 //
 // Barycentric coordinates come from the same exact edge functions that
 // decide coverage: lambda_i = E_i(p) / (E_0 + E_1 + E_2) at the pixel centre.
@@ -15,9 +15,11 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <utility>
 
 #include <glm/glm.hpp>
 
+#include "blend.hpp"
 #include "detail/numeric.hpp"
 #include "framebuffer.hpp"
 #include "setup.hpp"
@@ -43,6 +45,8 @@ struct RasterState {
     bool depth_write = true;
     Shading shading = Shading::gouraud;  // flat: every vertex carries the provoking vertex's colour
     Interpolation interpolation = Interpolation::perspective;
+    BlendMode blend = BlendMode::none;  // blend.hpp: what is computed, per format
+    ColourMask colour_mask{};           // the channels written; the others keep their stored value
 };
 
 // Does a fragment at depth `incoming` pass against the stored depth?
@@ -132,11 +136,13 @@ struct InterpolatedColour {
     glm::vec4 operator()(const Fragment& f) const noexcept { return f.colour; }
 };
 
-// One covered pixel (px, py) of triangle t: interpolation, the depth test
-// against `stored`, and the shaded colour into `colour`.
-template <class Colour, class Shader>
-void shade_pixel(const TriangleSetup& t, const RasterState& state, Shader&& shade, int px, int py, float& stored,
-                 Colour& colour, FragmentCounts& counts) {
+namespace detail {
+// One covered pixel (px, py) of triangle t up to its colour: interpolation,
+// the depth test against *stored (none where stored is null, no depth
+// buffer) and its depth write, and the shader. False if the depth test fails.
+template <class Shader>
+bool shade_fragment(const TriangleSetup& t, const RasterState& state, Shader&& shade, int px, int py, float* stored,
+                    glm::vec4& colour, FragmentCounts& counts) {
     const auto& v = t.vertices;
     Fragment f;
     f.x = px;
@@ -144,28 +150,64 @@ void shade_pixel(const TriangleSetup& t, const RasterState& state, Shader&& shad
     const std::array<double, 3> l = barycentrics(t, px, py);
     f.depth = std::clamp(float(l[0] * t.depth[0] + l[1] * t.depth[1] + l[2] * t.depth[2]), 0.0f, 1.0f);
     ++counts.fragments;
-    if (state.depth_test && !depth_passes(state.depth_func, f.depth, stored)) return;
+    const bool test = state.depth_test && stored != nullptr;
+    if (test && !depth_passes(state.depth_func, f.depth, *stored)) return false;
     ++counts.passed;
-    if (state.depth_test && state.depth_write) stored = f.depth;
+    if (test && state.depth_write) *stored = f.depth;
     f.weights = attribute_weights(t, l, state.interpolation);
     f.colour =
         state.shading == Shading::flat ? v[0].colour : interpolate(f.weights, v[0].colour, v[1].colour, v[2].colour);
     f.eye_position = interpolate(f.weights, v[0].eye_position, v[1].eye_position, v[2].eye_position);
     f.eye_normal = interpolate(f.weights, v[0].eye_normal, v[1].eye_normal, v[2].eye_normal);
-    store_colour(colour, shade(f));
+    colour = shade(f);
+    return true;
+}
+}  // namespace detail
+
+// One covered pixel (px, py) of triangle t: interpolation, the depth test
+// against `stored`, and the shaded colour blended and written into `colour`
+// (blend.hpp).
+template <class Colour, class Shader>
+void shade_pixel(const TriangleSetup& t, const RasterState& state, Shader&& shade, int px, int py, float& stored,
+                 Colour& colour, FragmentCounts& counts) {
+    glm::vec4 c;
+    if (detail::shade_fragment(t, state, shade, px, py, &stored, c, counts))
+        write_fragment(colour, c, state.blend, state.colour_mask);
 }
 
-// Rasterizes one set-up triangle into fb. `shade(fragment)` gives the colour
-// of each fragment that passes the depth test.
-template <class Colour, class Shader = InterpolatedColour>
-FragmentCounts rasterize(const TriangleSetup& t, BasicFramebuffer<Colour>& fb, const RasterState& state,
+// The same for pixel (px, py) of a target (no depth test without a depth buffer).
+template <class Shader>
+void shade_pixel(const TriangleSetup& t, const RasterState& state, Shader&& shade, int px, int py,
+                 const FramebufferView& target, FragmentCounts& counts) {
+    float depth = 0.0f;
+    float* stored = nullptr;
+    if (target.has_depth()) {
+        depth = target.depth.read(px, py);
+        stored = &depth;
+    }
+    glm::vec4 c;
+    if (!detail::shade_fragment(t, state, shade, px, py, stored, c, counts)) return;
+    if (stored != nullptr && state.depth_test && state.depth_write) target.depth.write(px, py, depth);
+    write_fragment(target.colour, px, py, c, state.blend, state.colour_mask);
+}
+
+// Rasterizes one set-up triangle into a target (validate() it first).
+// `shade(fragment)` gives the colour of each fragment that passes the depth
+// test.
+template <class Shader = InterpolatedColour>
+FragmentCounts rasterize(const TriangleSetup& t, const FramebufferView& target, const RasterState& state,
                          Shader&& shade = {}) {
     FragmentCounts counts;
     for_each_span(t, [&](const Span& s) {
-        for (int px = s.x0; px < s.x1; ++px)
-            shade_pixel(t, state, shade, px, s.y, fb.depth(px, s.y), fb.colour(px, s.y), counts);
+        for (int px = s.x0; px < s.x1; ++px) shade_pixel(t, state, shade, px, s.y, target, counts);
     });
     return counts;
+}
+
+template <class Colour, class Shader = InterpolatedColour>
+FragmentCounts rasterize(const TriangleSetup& t, BasicFramebuffer<Colour>& fb, const RasterState& state,
+                         Shader&& shade = {}) {
+    return rasterize(t, fb.view(), state, std::forward<Shader>(shade));
 }
 
 // A clipped polygon that snapping folded over itself (see fan_pieces): its

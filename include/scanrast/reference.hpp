@@ -50,8 +50,9 @@ inline TriangleContext triangle_context(const Options& o, int width, int height)
 inline bool finite_position(const ClipVertex& v) noexcept { return all_finite(v.position); }
 
 // One assembled triangle through cull & clip, setup and raster.
-template <class Colour, class Shader>
-void draw_triangle(BasicFramebuffer<Colour>& fb, const TriangleContext& ctx, ClipVertex a, ClipVertex b, ClipVertex c,
+// `fb` is a validated view: the owned framebuffers' views, or the caller's.
+template <class Shader>
+void draw_triangle(const FramebufferView& fb, const TriangleContext& ctx, ClipVertex a, ClipVertex b, ClipVertex c,
                    Shader& shade, Stats& stats) {
     ++stats.triangles_in;
     if (!finite_position(a) || !finite_position(b) || !finite_position(c)) {
@@ -98,7 +99,7 @@ void draw_triangle(BasicFramebuffer<Colour>& fb, const TriangleContext& ctx, Cli
         if (s == SetupStatus::visible) {
             FragmentCounts n;
             for_each_folded_pixel(folded, folded.bounds, [&](const TriangleSetup& t, int px, int py) {
-                shade_pixel(t, ctx.raster, shade, px, py, fb.depth(px, py), fb.colour(px, py), n);
+                shade_pixel(t, ctx.raster, shade, px, py, fb, n);
             });
             stats.fragments_shaded += n.fragments;
             stats.fragments_passed += n.passed;
@@ -112,8 +113,8 @@ void draw_triangle(BasicFramebuffer<Colour>& fb, const TriangleContext& ctx, Cli
     count_setup(stats, draw_fan(fan, poly.count, fan_piece));
 }
 
-template <class Colour, class Shader>
-Stats draw_assembled(BasicFramebuffer<Colour>& fb, const TriangleContext& ctx, std::span<const ClipVertex> vertices,
+template <class Shader>
+Stats draw_assembled(const FramebufferView& fb, const TriangleContext& ctx, std::span<const ClipVertex> vertices,
                      std::span<const std::uint32_t> indices, Shader& shade) {
     Stats stats;
     for (std::size_t i = 0; i + 2 < indices.size(); i += 3)
@@ -122,7 +123,7 @@ Stats draw_assembled(BasicFramebuffer<Colour>& fb, const TriangleContext& ctx, s
 }
 
 // A lit mesh through the whole reference pipeline.
-template <class Colour> Stats draw_reference(BasicFramebuffer<Colour>& fb, const Mesh& mesh, const Pipeline& p) {
+inline Stats draw_reference(const FramebufferView& fb, const Mesh& mesh, const Pipeline& p) {
     validate(mesh, p.lighting);
     validate(p);
     const TriangleContext ctx = triangle_context(p.options, fb.width(), fb.height());

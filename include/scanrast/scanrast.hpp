@@ -5,6 +5,7 @@
 
 #include "detail/config.hpp"
 #if SCANRAST_CXX20
+#include "blend.hpp"
 #include "clip.hpp"
 #include "error.hpp"
 #include "fast/renderer.hpp"

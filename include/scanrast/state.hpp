@@ -13,7 +13,9 @@
 
 #include "detail/config.hpp"
 #if SCANRAST_CXX20
+#include "blend.hpp"
 #include "detail/numeric.hpp"
+#include "error.hpp"
 #include "framebuffer.hpp"
 #include "light.hpp"
 #include "lighting.hpp"
@@ -25,9 +27,10 @@ namespace scanrast {
 
 // Which implementation of the stages draws: the readable scalar reference
 // (one triangle, one pixel at a time) or the fast path (SIMD lanes and
-// threads, fast/) with the same coverage. The fast path draws into
-// RGBA8 framebuffers (flat, Gouraud or per-pixel Phong shading); float
-// framebuffers are drawn by the reference whatever is asked.
+// threads, fast/) with the same coverage. The fast path draws into owned
+// RGBA8 framebuffers (flat, Gouraud or per-pixel Phong shading), without
+// blending or a colour mask, and refuses the rest (require_fast_path);
+// owned float framebuffers are drawn by the reference whatever is asked.
 enum class Path { reference, fast };
 
 struct Options {
@@ -40,9 +43,13 @@ struct Options {
     bool depth_write = true;
     Shading shading = Shading::gouraud;  // flat takes the last vertex's colour (GL's provoking vertex)
     Interpolation interpolation = Interpolation::perspective;
-    std::optional<Viewport> viewport;  // default: the whole framebuffer
+    std::optional<Viewport> viewport;   // default: the whole framebuffer
+    BlendMode blend = BlendMode::none;  // blend.hpp says what each mode computes on each format
+    ColourMask colour_mask{};           // the channels written (all by default)
 
-    RasterState raster_state() const noexcept { return {depth_test, depth_func, depth_write, shading, interpolation}; }
+    RasterState raster_state() const noexcept {
+        return {depth_test, depth_func, depth_write, shading, interpolation, blend, colour_mask};
+    }
 };
 
 // What one draw did. triangles_in = dropped_non_finite + outside + culled +
@@ -103,6 +110,19 @@ inline Viewport viewport_of(const Options& o, int width, int height) {
 
 inline PixelRect scissor_of(const Viewport& v, int width, int height) noexcept {
     return intersect({v.x, v.y, v.x + v.width, v.y + v.height}, {0, 0, width, height});
+}
+
+// What the fast path does not draw yet, refused by name rather than drawn
+// without it: a blend mode other than none, a colour mask other than all
+// channels. Throws scanrast::error saying to use Path::reference.
+inline void require_fast_path(const Options& o) {
+    if (o.blend != BlendMode::none)
+        throw error("Options::blend is BlendMode::" + blend_name(o.blend) +
+                    ", which Path::fast does not draw yet; set Options::path to Path::reference");
+    if (!o.colour_mask.all())
+        throw error(
+            "Options::colour_mask leaves channels out, which Path::fast does not draw yet; set Options::path "
+            "to Path::reference");
 }
 
 }  // namespace detail

@@ -258,6 +258,7 @@ private:
     };
 
     void check_options(const Options& o) const {
+        detail::require_fast_path(o);  // blending and colour masks: state.hpp
         if (o.path == Path::reference)
             throw error(
                 "Renderer draws on Path::fast only, but Options::path is Path::reference "
