@@ -1,7 +1,8 @@
 // The pipeline (pipeline.hpp): input that cannot be drawn is rejected with
 // scanrast::error before any pixel changes; per-triangle problems drop the
 // triangle and are counted in Stats; the statistics of known cases; the
-// lit colour of a flat quad.
+// lit colour of a flat quad; every framebuffer format, owned and as a view
+// over the caller's memory; what Path::fast refuses.
 
 #include <doctest/doctest.h>
 
@@ -9,6 +10,7 @@
 #include "support/images.hpp"
 #include "support/random.hpp"
 #include "support/stats.hpp"
+#include "support/views.hpp"
 
 #include <scanrast/scanrast.hpp>
 
@@ -18,7 +20,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <initializer_list>
 #include <limits>
@@ -1042,4 +1046,222 @@ TEST_CASE("lighting: a flat quad facing a directional light along the view axis"
             }
         CHECK(outside == 0);
     }
+}
+
+// ---------------------------------------------------------------------------
+// Framebuffer formats and views
+// ---------------------------------------------------------------------------
+
+namespace {
+
+// The lower-left half of an 8 x 8 framebuffer: (-1, -1), (1, -1), (-1, 1) at
+// z = 0. Its hypotenuse runs through pixel centres x + y = 7 and is a right
+// (top) edge, so it covers exactly the 28 pixels with x + y < 7.
+const std::vector<ClipVertex> lower_left = {cv(-1, -1, 0, 1, {0.2f, 0.6f, 1.0f, 0.8f}),
+                                            cv(1, -1, 0, 1, {0.2f, 0.6f, 1.0f, 0.8f}),
+                                            cv(-1, 1, 0, 1, {0.2f, 0.6f, 1.0f, 0.8f})};
+bool in_lower_left(int x, int y) { return x + y < 7; }
+
+Options reference_flat() {
+    Options o;
+    o.path = Path::reference;
+    o.shading = scanrast::Shading::flat;
+    return o;
+}
+
+// The same memory, row by row: a view's pixel bytes against an owned framebuffer's.
+template <class Colour>
+bool same_bytes(const scanrast::ColourView& v, const scanrast::DepthView& d,
+                const scanrast::BasicFramebuffer<Colour>& fb) {
+    const std::size_t row = std::size_t(fb.width()) * sizeof(Colour);
+    for (int r = 0; r < fb.height(); ++r) {
+        const auto* p = static_cast<const std::byte*>(v.data) + std::ptrdiff_t(r) * v.stride_bytes;
+        const auto* q = reinterpret_cast<const std::byte*>(fb.colour_pixels().data()) + std::size_t(r) * row;
+        const auto* pd = static_cast<const std::byte*>(d.data) + std::ptrdiff_t(r) * d.stride_bytes;
+        const auto* qd =
+            reinterpret_cast<const std::byte*>(fb.depth_values().data()) + std::size_t(r) * 4 * std::size_t(fb.width());
+        if (!std::equal(p, p + row, q) || !std::equal(pd, pd + 4 * fb.width(), qd)) return false;
+    }
+    return true;
+}
+
+template <class Colour> void check_format(scanrast::PixelFormat format, glm::vec4 want_inside) {
+    CAPTURE(scanrast::format_name(format));
+    const glm::vec4 clear(0.0f, 0.0f, 0.0f, 1.0f);
+    scanrast::BasicFramebuffer<Colour> owned(8, 8);
+    owned.clear(clear);
+    const Stats s = scanrast::draw_triangles(owned, std::span<const ClipVertex>(lower_left), reference_flat());
+    CHECK(s.fragments_passed == 28);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) {
+            CAPTURE(x);
+            CAPTURE(y);
+            CHECK(owned.read(x, y) == (in_lower_left(x, y) ? want_inside : clear));
+            CHECK(owned.depth(x, y) == (in_lower_left(x, y) ? 0.5f : 1.0f));
+        }
+    // The same triangle into a view with an odd stride at an odd address: the
+    // same bytes, and not one guard byte changed.
+    const int bytes = scanrast::pixel_bytes(format);
+    test_support::GuardedView g(8, 8, format, 8 * bytes + 5, 8 * 4 + 1);
+    g.view().clear(clear);
+    CHECK(scanrast::draw_triangles(g.view(), std::span<const ClipVertex>(lower_left), reference_flat()) == s);
+    CHECK(g.touched_guard_bytes() == 0);
+    CHECK(same_bytes(g.colour, g.depth, owned));
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) CHECK(g.colour.read(x, y) == owned.read(x, y));
+    // A lit mesh through draw(): the view gets what the owned framebuffer gets.
+    Pipeline p = lit_pipeline(8, 8, Path::reference);
+    const Mesh quad = screen_quad();
+    owned.clear(clear);
+    g.view().clear(clear);
+    const Stats lit = scanrast::draw(owned, quad, p);
+    CHECK(lit.fragments_passed == 64);
+    CHECK(scanrast::draw(g.view(), quad, p) == lit);
+    CHECK(g.touched_guard_bytes() == 0);
+    CHECK(same_bytes(g.colour, g.depth, owned));
+}
+
+}  // namespace
+
+TEST_CASE("formats: a known triangle into RGBA8, BGRA8 and RGBA32F, owned and as views with guard bytes") {
+    const glm::vec4 c(0.2f, 0.6f, 1.0f, 0.8f);
+    check_format<scanrast::Rgba8>(scanrast::PixelFormat::rgba8, scanrast::load_colour(scanrast::to_rgba8(c)));
+    check_format<scanrast::Bgra8>(scanrast::PixelFormat::bgra8, scanrast::load_colour(scanrast::to_rgba8(c)));
+    check_format<glm::vec4>(scanrast::PixelFormat::rgba32f, c);
+    // BGRA8's bytes: B, G, R, A.
+    scanrast::FramebufferBgra8 bgra(8, 8);
+    scanrast::draw_triangles(bgra, std::span<const ClipVertex>(lower_left), reference_flat());
+    unsigned char b[4];
+    std::memcpy(b, &bgra.colour(0, 0), 4);
+    CHECK(int(b[0]) == 255);
+    CHECK(int(b[1]) == 153);
+    CHECK(int(b[2]) == 51);
+    CHECK(int(b[3]) == 204);
+    // RGBA32F keeps values outside [0, 1] (the reference interpolates vertex colours as given).
+    std::vector<ClipVertex> hdr = lower_left;
+    for (ClipVertex& v : hdr) v.colour = {4.0f, -1.0f, 0.5f, 2.0f};
+    scanrast::FramebufferF f(8, 8);
+    scanrast::draw_triangles(f, std::span<const ClipVertex>(hdr), reference_flat());
+    CHECK(f.colour(2, 3) == glm::vec4(4.0f, -1.0f, 0.5f, 2.0f));
+    // A view without a depth buffer: every fragment passes, later ones on top.
+    std::vector<scanrast::Rgba8> pixels(64);
+    const scanrast::FramebufferView no_depth{{pixels.data(), 8, 8, 32, scanrast::PixelFormat::rgba8}};
+    std::vector<ClipVertex> behind = lower_left;
+    for (ClipVertex& v : behind) v.position.z = 0.9f;
+    CHECK(scanrast::draw_triangles(no_depth, std::span<const ClipVertex>(lower_left), reference_flat())
+              .fragments_passed == 28);
+    for (ClipVertex& v : behind) v.colour = {1, 0, 0, 1};
+    CHECK(scanrast::draw_triangles(no_depth, std::span<const ClipVertex>(behind), reference_flat()).fragments_passed ==
+          28);
+    CHECK(pixels[7 * 8 + 0] == scanrast::Rgba8{255, 0, 0, 255});  // window (0, 0): the later, farther one
+}
+
+TEST_CASE("views: a bad view is refused on both paths, naming what is wrong, nothing drawn") {
+    std::vector<scanrast::Rgba8> pixels(64, scanrast::Rgba8{1, 2, 3, 4});
+    const std::vector<scanrast::Rgba8> before = pixels;
+    const Mesh quad = screen_quad();
+    const struct {
+        scanrast::FramebufferView view;
+        const char* message;
+    } cases[] = {
+        {{{nullptr, 8, 8, 32, scanrast::PixelFormat::rgba8}}, "colour view pointer is null"},
+        {{{pixels.data(), 8, 8, 31, scanrast::PixelFormat::rgba8}}, "colour view row stride 31 bytes is less than"},
+        {{{pixels.data(), 8, 0, 32, scanrast::PixelFormat::rgba8}}, "colour view size 8x0 is outside"},
+        {{{pixels.data(), 8, 8, 32, scanrast::PixelFormat(9)}}, "colour view format unknown (9)"},
+        {{{pixels.data(), 4, 4, 32, scanrast::PixelFormat::rgba8}, {pixels.data(), 8, 8, 32}},
+         "depth view size 8x8 differs from the colour view's 4x4"},
+    };
+    for (const auto& c : cases)
+        for (const Path path : paths) {
+            CAPTURE(c.message);
+            CAPTURE(path_name(path));
+            Options o = reference_flat();
+            o.path = path;
+            CHECK_THROWS_WITH_AS(scanrast::draw_triangles(c.view, std::span<const ClipVertex>(lower_left), o),
+                                 doctest::Contains(c.message), scanrast::error);
+            CHECK_THROWS_WITH_AS(scanrast::draw_indexed(c.view, std::span<const ClipVertex>(lower_left),
+                                                        std::span<const std::uint32_t>(quad_indices.data(), 3), o),
+                                 doctest::Contains(c.message), scanrast::error);
+            Pipeline p = lit_pipeline(8, 8, path);
+            CHECK_THROWS_WITH_AS(scanrast::draw(c.view, quad, p), doctest::Contains(c.message), scanrast::error);
+            CHECK(pixels == before);
+        }
+}
+
+TEST_CASE("Path::fast refuses blending, a colour mask, BGRA8 and views, naming the setting; nothing drawn") {
+    Framebuffer fb = busy_framebuffer(16, 16);
+    const Mesh quad = screen_quad();
+    const std::vector<ClipVertex> v = full_viewport_quad(0.0f);
+    const auto corners = std::span<const ClipVertex>(v);
+    const auto indices = std::span<const std::uint32_t>(quad_indices);
+    const auto triangles = corners.first(3);
+    Pipeline blended = lit_pipeline(16, 16, Path::fast);
+    blended.options.blend = scanrast::BlendMode::alpha;
+    Pipeline masked = lit_pipeline(16, 16, Path::fast);
+    masked.options.colour_mask.b = false;
+    const std::initializer_list<std::string> blend_msg = {
+        "Options::blend is BlendMode::alpha", "Path::fast does not draw yet", "set Options::path to Path::reference"};
+    const std::initializer_list<std::string> mask_msg = {"Options::colour_mask", "Path::reference"};
+    expect_error(
+        fb, [&] { scanrast::draw(fb, quad, blended); }, blend_msg);
+    expect_error(
+        fb, [&] { scanrast::draw(fb, quad, masked); }, mask_msg);
+    expect_error(
+        fb, [&] { scanrast::draw_triangles(fb, triangles, blended.options); }, blend_msg);
+    expect_error(
+        fb, [&] { scanrast::draw_indexed(fb, corners, indices, masked.options); }, mask_msg);
+    for (const scanrast::BlendMode m :
+         {scanrast::BlendMode::premultiplied, scanrast::BlendMode::additive, scanrast::BlendMode::multiply}) {
+        Pipeline p = blended;
+        p.options.blend = m;
+        expect_error(fb, [&] { scanrast::draw(fb, quad, p); },
+                     {"Options::blend is BlendMode::" + scanrast::blend_name(m)});
+    }
+    // A Renderer (the fast path kept across frames) refuses them as it is given them: nothing is queued.
+    {
+        scanrast::Renderer r(1);
+        blended.options.threads = 1;
+        CHECK_THROWS_WITH_AS(r.draw(quad, blended), doctest::Contains("Options::blend is BlendMode::alpha"),
+                             scanrast::error);
+        CHECK_THROWS_WITH_AS(r.draw(quad, masked), doctest::Contains("Options::colour_mask"), scanrast::error);
+        const Framebuffer before = fb;
+        CHECK(r.flush(fb).triangles_in == 0);
+        CHECK(same_pixels(fb, before));
+    }
+    // BGRA8 and views.
+    scanrast::FramebufferBgra8 bgra(16, 16);
+    const Pipeline fast = lit_pipeline(16, 16, Path::fast);
+    CHECK_THROWS_WITH_AS(scanrast::draw(bgra, quad, fast),
+                         doctest::Contains("a bgra8 framebuffer is drawn by Path::reference only"), scanrast::error);
+    CHECK_THROWS_WITH_AS(scanrast::draw_triangles(bgra, triangles, Options{}),
+                         doctest::Contains("set Options::path to Path::reference"), scanrast::error);
+    for (const scanrast::Bgra8 px : bgra.colour_pixels()) CHECK(px == scanrast::Bgra8{});
+    Framebuffer target(16, 16);
+    const Framebuffer untouched = target;
+    CHECK_THROWS_WITH_AS(scanrast::draw(target.view(), quad, fast),
+                         doctest::Contains("a framebuffer view (rgba8) is drawn by Path::reference only"),
+                         scanrast::error);
+    CHECK_THROWS_WITH_AS(scanrast::draw_indexed(target.view(), corners, indices, Options{}),
+                         doctest::Contains("a framebuffer view (rgba8)"), scanrast::error);
+    CHECK(same_pixels(target, untouched));
+    // On the reference every one of them draws: blended over the busy picture, something changes.
+    for (Pipeline p : {blended, masked}) {
+        p.options.path = Path::reference;
+        Framebuffer ref = fb;
+        CHECK(scanrast::draw(ref, quad, p).fragments_passed == 256);
+        CHECK_FALSE(same_pixels(ref, fb));
+    }
+    Pipeline ref_p = fast;
+    ref_p.options.path = Path::reference;
+    CHECK(scanrast::draw(bgra, quad, ref_p).fragments_passed == 256);
+    CHECK(scanrast::draw(target.view(), quad, ref_p).fragments_passed == 256);
+    // A float framebuffer is drawn by the reference whatever the path (as documented), blending included.
+    scanrast::FramebufferF a(16, 16), b(16, 16);
+    a.clear({0.5f, 0.5f, 0.5f, 1.0f});
+    b.clear({0.5f, 0.5f, 0.5f, 1.0f});
+    Pipeline ref_blended = blended;
+    ref_blended.options.path = Path::reference;
+    scanrast::draw(a, quad, blended);
+    scanrast::draw(b, quad, ref_blended);
+    CHECK(same_pixels(a, b));
 }
