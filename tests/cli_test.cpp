@@ -12,6 +12,8 @@
 #include <vector>
 #include <sys/wait.h>
 
+#include "support/images.hpp"
+
 #include <scanrast/io/image.hpp>
 #include <scanrast/io/raw.hpp>
 #include <scanrast/scanrast.hpp>
@@ -230,4 +232,125 @@ TEST_CASE("raw: every numeric bad-input row from the command line draws what the
         // Something of the second triangle shows (it is drawn in front of the first).
         CHECK(!std::equal(got.colour_pixels().begin(), got.colour_pixels().end(), good_fb.colour_pixels().begin()));
     }
+}
+
+namespace {
+
+// The reference program's examples/blend.txt: red, green and blue quads of
+// alpha 0.5 (window x, y): red [8, 40]^2 at z = 0.5, green [24, 56]^2 at
+// z = 0, blue x in [4, 60], y in [44, 52] at z = 0.25, behind green.
+const std::string blend_quads =
+    "64 64\n"
+    "-0.75 -0.75 0.5 1  1 0 0 0.5   0.25 -0.75 0.5 1  1 0 0 0.5   0.25 0.25 0.5 1  1 0 0 0.5\n"
+    "-0.75 -0.75 0.5 1  1 0 0 0.5   0.25 0.25 0.5 1  1 0 0 0.5   -0.75 0.25 0.5 1  1 0 0 0.5\n"
+    "-0.25 -0.25 0 1  0 1 0 0.5   0.75 -0.25 0 1  0 1 0 0.5   0.75 0.75 0 1  0 1 0 0.5\n"
+    "-0.25 -0.25 0 1  0 1 0 0.5   0.75 0.75 0 1  0 1 0 0.5   -0.25 0.75 0 1  0 1 0 0.5\n"
+    "-0.875 0.375 0.25 1  0 0 1 0.5   0.875 0.375 0.25 1  0 0 1 0.5   0.875 0.625 0.25 1  0 0 1 0.5\n"
+    "-0.875 0.375 0.25 1  0 0 1 0.5   0.875 0.625 0.25 1  0 0 1 0.5   -0.875 0.625 0.25 1  0 0 1 0.5\n";
+
+// Runs raw on `in` with `options`; the picture (window coordinates: colour(x, y)).
+scanrast::Framebuffer raw_picture(const fs::path& in, const std::string& options, const std::string& name) {
+    const std::string png = (work_dir / name).string();
+    const Result r = run("raw \"" + in.string() + "\" \"" + png + "\" " + options);
+    CAPTURE(options);
+    CAPTURE(r.err);
+    REQUIRE(r.exit_code == 0);
+    return scanrast::read_image_rgba8(png);
+}
+
+}  // namespace
+
+TEST_CASE("raw options: the llvmpipe reference program's --format, --blend, --depth-test, --depth-write, --clear") {
+    const fs::path in = write_file("blend-quads.txt", blend_quads);
+    using scanrast::Rgba8;
+    // The values the reference program measured for this file (its README): red alone, green over red,
+    // green alone, blue alone; blue where green is nearer fails the depth test unless depth writes or the
+    // depth test are off.
+    const scanrast::Framebuffer a = raw_picture(in, "--format xyzwrgba --blend alpha", "a.png");
+    CHECK(a.colour(12, 12) == Rgba8{128, 0, 0, 191});
+    CHECK(a.colour(30, 30) == Rgba8{64, 128, 0, 159});
+    CHECK(a.colour(50, 30) == Rgba8{0, 128, 0, 191});
+    CHECK(a.colour(6, 48) == Rgba8{0, 0, 128, 191});
+    CHECK(a.colour(30, 48) == Rgba8{0, 128, 0, 191});
+    CHECK(a.colour(62, 2) == Rgba8{0, 0, 0, 255});
+    for (const char* o : {"--depth-write off", "--depth-test off"}) {
+        const scanrast::Framebuffer b = raw_picture(in, std::string("--format xyzwrgba --blend alpha ") + o, "b.png");
+        CHECK(b.colour(30, 48) == Rgba8{0, 64, 128, 159});
+        CHECK(b.colour(30, 30) == Rgba8{64, 128, 0, 159});
+    }
+    // Additive: red 1 + 0, then green on top; alpha 0.5 + 1 clamped.
+    const scanrast::Framebuffer add = raw_picture(in, "--format xyzwrgba --blend add --depth-test off", "add.png");
+    CHECK(add.colour(12, 12) == Rgba8{255, 0, 0, 255});
+    CHECK(add.colour(30, 30) == Rgba8{255, 255, 0, 255});
+    CHECK(add.colour(30, 48) == Rgba8{0, 255, 255, 255});
+    // No blending: the vertex alpha is stored when the format has alpha, else 1; a --clear alpha too.
+    const scanrast::Framebuffer none = raw_picture(in, "--format xyzwrgba --clear 0.2,0.4,0.6,0.5", "none.png");
+    CHECK(none.colour(12, 12) == Rgba8{255, 0, 0, 128});
+    CHECK(none.colour(62, 2) == Rgba8{51, 102, 153, 128});
+    const fs::path opaque = write_file("opaque.txt", "4 4\n-1 -1 0 1 1 0 0  1 -1 0 1 1 0 0  -1 1 0 1 1 0 0\n");
+    const scanrast::Framebuffer o = raw_picture(opaque, "--clear 0.2,0.4,0.6,0.5", "opaque.png");
+    CHECK(o.colour(0, 0) == Rgba8{255, 0, 0, 255});
+    CHECK(o.colour(3, 3) == Rgba8{51, 102, 153, 255});  // alpha 255 as the reference program writes it
+    CHECK(raw_picture(opaque, "--clear 0.2,0.4,0.6,0.5 --blend alpha", "o2.png").colour(3, 3) ==
+          Rgba8{51, 102, 153, 128});
+    // The library's render_raw with the same options draws what the command wrote.
+    scanrast::RawOptions ro;
+    ro.blend = scanrast::BlendMode::alpha;
+    ro.depth_write = false;
+    const scanrast::RawTriangles raw = scanrast::read_raw_triangles(in.string(), scanrast::RawFormat::xyzwrgba);
+    scanrast::Framebuffer expected(raw.width, raw.height);
+    scanrast::render_raw(raw, expected, ro);
+    const scanrast::Framebuffer got = raw_picture(in, "--format xyzwrgba --blend alpha --depth-write off", "c.png");
+    CHECK(std::equal(got.colour_pixels().begin(), got.colour_pixels().end(), expected.colour_pixels().begin()));
+    // Depth: --depth-test off and --depth-write off each leave it at the clear value, 1.
+    for (const char* opt : {"--depth-test off", "--depth-write off"}) {
+        CAPTURE(opt);
+        const fs::path depth = work_dir / "d.f32";
+        REQUIRE(run("raw " + in.string() + " " + (work_dir / "d.png").string() + " --format xyzwrgba --depth " +
+                    depth.string() + " " + opt)
+                    .exit_code == 0);
+        for (const float d : scanrast::read_depth_f32(depth.string(), 64, 64)) CHECK(d == 1.0f);
+    }
+}
+
+TEST_CASE("raw --path fast --threads N: the reference's coverage, colour within 1/255") {
+    const std::string in = std::string(SCANRAST_TEST_DATA_DIR) + "/gl-anchor/gradient.txt";
+    const scanrast::Framebuffer ref = raw_picture(in, "", "ref.png");
+    for (const char* threads : {"1", "2"}) {
+        const scanrast::Framebuffer fast = raw_picture(in, std::string("--path fast --threads ") + threads, "fast.png");
+        int far = 0;
+        for (int y = 0; y < ref.height(); ++y)
+            for (int x = 0; x < ref.width(); ++x) {
+                const scanrast::Rgba8 p = ref.colour(x, y), q = fast.colour(x, y);
+                far +=
+                    std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b), std::abs(p.a - q.a)}) > 1;
+                far += (p == scanrast::Rgba8{0, 0, 0, 255}) != (q == scanrast::Rgba8{0, 0, 0, 255});
+            }
+        CHECK(far == 0);
+    }
+}
+
+TEST_CASE("raw options: a bad value is exit code 2 and one line naming it") {
+    const std::string out = (work_dir / "x.png").string();
+    const std::string quads = write_file("blend-quads.txt", blend_quads).string();
+    const std::string opaque = write_file("opaque.txt", "4 4\n-1 -1 0 1 1 0 0  1 -1 0 1 1 0 0  -1 1 0 1 1 0 0\n");
+    const std::string raw = "raw " + opaque + " " + out + " ";
+    check_bad(raw + "--format rgb", "--format must be xyzwrgb, xyzwrgba or xyzwrgbauv, not 'rgb'");
+    check_bad(raw + "--format xyzwrgbauv", "--format xyzwrgbauv needs textures");
+    check_bad(raw + "--blend multiply", "--blend must be none, alpha or add, not 'multiply'");
+    check_bad(raw + "--depth-test maybe", "--depth-test must be on or off, not 'maybe'");
+    check_bad(raw + "--depth-write 1", "--depth-write must be on or off, not '1'");
+    for (const char* clear :
+         {"1,1,1", "0,0,0,2", "0,0,0,-0.5", "0,0,0,nan", "0,0,0,1,0", "a,b,c,d", "0,,0,1", "''", "0,0,0,1x"}) {
+        CAPTURE(clear);
+        check_bad(raw + "--clear " + clear, "is not R,G,B,A (four numbers in [0, 1])");
+    }
+    check_bad(raw + "--path gpu", "--path must be reference or fast, not 'gpu'");
+    check_bad(raw + "--threads -1", "--threads must be >= 0");
+    // The fast path draws neither blending nor vertex alpha below 1 yet, and says to use the reference.
+    check_bad("raw " + quads + " " + out + " --format xyzwrgba --path fast", "Path::reference");
+    check_bad(raw + "--blend alpha --path fast", "Options::blend is BlendMode::alpha");
+    // A line of the other format's length.
+    check_bad("raw " + quads + " " + out, "blend-quads.txt:2: expected 21 numbers (3 x 'x y z w r g b'), found 24");
+    check_bad(raw + "--format xyzwrgba", "opaque.txt:2: expected 24 numbers (3 x 'x y z w r g b a'), found 21");
 }

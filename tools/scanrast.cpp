@@ -1,12 +1,14 @@
 // The scanrast command:
 //   scanrast scene NAME --out FILE [--lighting phong|opengl] [--size WxH] [--path reference|fast] [--threads N]
-//   scanrast raw IN.txt OUT.png [--depth OUT.f32]
+//   scanrast raw IN.txt OUT.png [--depth OUT.f32] [--format xyzwrgb|xyzwrgba] [--blend none|alpha|add]
+//                [--depth-test on|off] [--depth-write on|off] [--clear R,G,B,A] [--path reference|fast] [--threads N]
 //   scanrast bench [--scene NAME]... [--frames N] [--threads N] [--path reference|fast] [--lighting phong|opengl]
 // Bad arguments or files: one line on stderr naming the problem, exit code 2.
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <vector>
 #include <exception>
 #include <string>
@@ -53,6 +55,48 @@ scanrast::Path parse_path(const std::string& s) {
     if (s == "fast") return scanrast::Path::fast;
     if (s == "reference") return scanrast::Path::reference;
     throw scanrast::error("--path must be reference or fast, not '" + s + "'");
+}
+
+// The llvmpipe reference program's raw-mode options, with its meanings.
+scanrast::RawFormat parse_raw_format(const std::string& s) {
+    if (s == "xyzwrgb") return scanrast::RawFormat::xyzwrgb;
+    if (s == "xyzwrgba") return scanrast::RawFormat::xyzwrgba;
+    if (s == "xyzwrgbauv")
+        throw scanrast::error("--format xyzwrgbauv needs textures, which scanrast does not draw yet");
+    throw scanrast::error("--format must be xyzwrgb, xyzwrgba or xyzwrgbauv, not '" + s + "'");
+}
+
+scanrast::BlendMode parse_blend(const std::string& s) {
+    if (s == "none") return scanrast::BlendMode::none;
+    if (s == "alpha") return scanrast::BlendMode::alpha;
+    if (s == "add") return scanrast::BlendMode::additive;
+    throw scanrast::error("--blend must be none, alpha or add, not '" + s + "'");
+}
+
+bool parse_on_off(const std::string& option, const std::string& s) {
+    if (s == "on") return true;
+    if (s == "off") return false;
+    throw scanrast::error(option + " must be on or off, not '" + s + "'");
+}
+
+// "R,G,B,A": four numbers in [0, 1].
+glm::vec4 parse_clear(const std::string& s) {
+    glm::vec4 c(0.0f);
+    std::size_t start = 0;
+    int n = 0;
+    bool ok = true;
+    for (; ok; ++n) {
+        const std::size_t comma = s.find(',', start);
+        const std::string part = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        char* end = nullptr;
+        const double v = std::strtod(part.c_str(), &end);
+        ok = n < 4 && !part.empty() && *end == '\0' && v >= 0.0 && v <= 1.0;  // NaN fails the comparisons
+        if (ok) c[n] = float(v);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    if (!ok || n != 3) throw scanrast::error("--clear '" + s + "' is not R,G,B,A (four numbers in [0, 1])");
+    return c;
 }
 
 double median(std::vector<double> v) {
@@ -123,11 +167,19 @@ int main(int argc, char** argv) {
     scene->add_option("--path", path, "reference | fast (default fast)");
     scene->add_option("--threads", threads, "fast path threads, 0 = every hardware thread (default 1)");
 
-    std::string raw_in, raw_out, raw_depth;
+    std::string raw_in, raw_out, raw_depth, raw_format = "xyzwrgb", raw_blend = "none", raw_depth_test = "on",
+                                            raw_depth_write = "on", raw_clear = "0,0,0,1", raw_path = "reference";
     CLI::App* raw = app.add_subcommand("raw", "render raw clip-space triangles (no lighting, no culling, depth LESS)");
-    raw->add_option("IN", raw_in, "input: 'W H', then 21 numbers per triangle")->required();
+    raw->add_option("IN", raw_in, "input: 'W H', then 21 numbers per triangle (24 with --format xyzwrgba)")->required();
     raw->add_option("OUT", raw_out, "output image")->required();
     raw->add_option("--depth", raw_depth, "also write depth: W x H float32, bottom row first");
+    raw->add_option("--format", raw_format, "xyzwrgb | xyzwrgba (per vertex; default xyzwrgb, alpha 1)");
+    raw->add_option("--blend", raw_blend, "none | alpha (src alpha, 1 - src alpha) | add (1, 1); default none");
+    raw->add_option("--depth-test", raw_depth_test, "on | off (off also stops depth writes); default on");
+    raw->add_option("--depth-write", raw_depth_write, "on | off; default on");
+    raw->add_option("--clear", raw_clear, "clear colour R,G,B,A, each in [0, 1]; default 0,0,0,1");
+    raw->add_option("--path", raw_path, "reference | fast (default reference)");
+    raw->add_option("--threads", threads, "fast path threads, 0 = every hardware thread (default 1)");
 
     const std::string first = argc >= 2 ? argv[1] : "";
     if (!first.empty() && first[0] != '-' && first != "scene" && first != "raw" && first != "bench") {
@@ -168,9 +220,18 @@ int main(int argc, char** argv) {
             scanrast::write_image(out_file, fb);
             print_stats(out_file, fb.width(), fb.height(), stats);
         } else if (*raw) {
-            const scanrast::RawTriangles tris = scanrast::read_raw_triangles(raw_in);
+            const scanrast::RawFormat format = parse_raw_format(raw_format);
+            scanrast::RawOptions options;
+            options.blend = parse_blend(raw_blend);
+            options.depth_test = parse_on_off("--depth-test", raw_depth_test);
+            options.depth_write = parse_on_off("--depth-write", raw_depth_write);
+            options.clear = parse_clear(raw_clear);
+            options.path = parse_path(raw_path);
+            options.threads = threads;
+            if (threads < 0) throw scanrast::error("--threads must be >= 0");
+            const scanrast::RawTriangles tris = scanrast::read_raw_triangles(raw_in, format);
             scanrast::Framebuffer fb(tris.width, tris.height);
-            const scanrast::Stats stats = scanrast::render_raw(tris, fb);
+            const scanrast::Stats stats = scanrast::render_raw(tris, fb, options);
             scanrast::write_image(raw_out, fb);
             if (!raw_depth.empty()) scanrast::write_depth_f32(raw_depth, fb);
             print_stats(raw_out, fb.width(), fb.height(), stats);

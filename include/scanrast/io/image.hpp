@@ -47,8 +47,12 @@ template <class Colour> void write_image(const std::string& path, const BasicFra
 
 // Reads any image OIIO reads into an RGBA8 framebuffer (rows top first, as
 // files store them). Grey images fill R, G and B; a missing alpha reads 255.
+// Colours are read as stored, not premultiplied by alpha (as write_image
+// stores them).
 inline Framebuffer read_image_rgba8(const std::string& path) {
-    auto in = OIIO::ImageInput::open(path);
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path, &config);
     if (!in) throw image_error("cannot read " + path + ": " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
     const int w = spec.width, h = spec.height, nc = spec.nchannels;

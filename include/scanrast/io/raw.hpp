@@ -4,9 +4,10 @@
 // library.
 //
 // Text: blank lines and lines starting with '#' are ignored; the first other
-// line is "W H"; every further line is one triangle of 21 numbers, three
-// vertices of "x y z w r g b" in clip space. Numbers are read as strtod
-// reads them, so "nan" and "inf" are numbers.
+// line is "W H"; every further line is one triangle, three vertices in clip
+// space of "x y z w r g b" (RawFormat::xyzwrgb, 21 numbers; alpha 1) or
+// "x y z w r g b a" (RawFormat::xyzwrgba, 24 numbers). Numbers are read as
+// strtod reads them, so "nan" and "inf" are numbers.
 // Depth dump: W x H float32, little-endian, no header, rows BOTTOM first
 // (window row 0 first, as glReadPixels returns them).
 
@@ -20,8 +21,12 @@
 #include <istream>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
+#include <glm/glm.hpp>
+
+#include "../blend.hpp"
 #include "../error.hpp"
 #include "../framebuffer.hpp"
 #include "../pipeline.hpp"
@@ -29,16 +34,25 @@
 
 namespace scanrast {
 
+// The vertex layouts of the reference program's --format (its third,
+// xyzwrgbauv, needs textures, which scanrast does not have yet).
+enum class RawFormat { xyzwrgb, xyzwrgba };
+
 struct RawTriangles {
     int width = 0, height = 0;
     std::vector<ClipVertex> vertices;  // three per triangle
+    bool has_alpha = false;            // read from the file (xyzwrgba), not 1 by default
 };
 
 // Parses the raw format; throws scanrast::error naming `source` and the line
 // number for a malformed size line, a short or long triangle line, or a word
 // that is not a number.
-inline RawTriangles parse_raw_triangles(std::istream& in, const std::string& source = "input") {
+inline RawTriangles parse_raw_triangles(std::istream& in, const std::string& source = "input",
+                                        RawFormat format = RawFormat::xyzwrgb) {
+    const bool alpha = format == RawFormat::xyzwrgba;
+    const std::size_t per_vertex = alpha ? 8 : 7;
     RawTriangles raw;
+    raw.has_alpha = alpha;
     bool have_size = false;
     std::string line;
     int line_no = 0;
@@ -67,13 +81,14 @@ inline RawTriangles parse_raw_triangles(std::istream& in, const std::string& sou
             have_size = true;
             continue;
         }
-        if (numbers.size() != 21)
-            fail("expected 21 numbers (3 x 'x y z w r g b'), found " + std::to_string(numbers.size()));
-        for (int k = 0; k < 3; ++k) {
-            const double* n = &numbers[std::size_t(k) * 7];
+        if (numbers.size() != 3 * per_vertex)
+            fail("expected " + std::to_string(3 * per_vertex) + " numbers (3 x '" +
+                 (alpha ? "x y z w r g b a" : "x y z w r g b") + "'), found " + std::to_string(numbers.size()));
+        for (std::size_t k = 0; k < 3; ++k) {
+            const double* n = &numbers[k * per_vertex];
             ClipVertex v;
             v.position = glm::vec4(float(n[0]), float(n[1]), float(n[2]), float(n[3]));
-            v.colour = glm::vec4(float(n[4]), float(n[5]), float(n[6]), 1.0f);
+            v.colour = glm::vec4(float(n[4]), float(n[5]), float(n[6]), alpha ? float(n[7]) : 1.0f);
             raw.vertices.push_back(v);
         }
     }
@@ -81,10 +96,10 @@ inline RawTriangles parse_raw_triangles(std::istream& in, const std::string& sou
     return raw;
 }
 
-inline RawTriangles read_raw_triangles(const std::string& path) {
+inline RawTriangles read_raw_triangles(const std::string& path, RawFormat format = RawFormat::xyzwrgb) {
     std::ifstream in(path);
     if (!in) throw error("cannot read " + path);
-    return parse_raw_triangles(in, path);
+    return parse_raw_triangles(in, path, format);
 }
 
 // Writes the depth buffer as raw float32, little-endian, bottom row first.
@@ -117,14 +132,40 @@ inline std::vector<float> read_depth_f32(const std::string& path, int width, int
     return d;
 }
 
+// The reference program's raw-mode state, with the same defaults.
+struct RawOptions {
+    BlendMode blend = BlendMode::none;  // its none, alpha and add are none, alpha and additive
+    bool depth_test = true;             // DepthFunc::less; off also stops depth writes, as in GL
+    bool depth_write = true;            // after the clear, which always clears depth to 1
+    glm::vec4 clear{0.0f, 0.0f, 0.0f, 1.0f};
+    Path path = Path::reference;  // raw colours may be anything (outside [0, 1], NaN), which only the reference takes
+    int threads = 1;              // Path::fast
+};
+
 // Renders raw triangles as the raw command does: no lighting, no culling,
-// depth LESS, cleared to black (alpha 1) and depth 1; colours clamped.
-template <class Colour> Stats render_raw(const RawTriangles& raw, BasicFramebuffer<Colour>& fb) {
-    fb.clear({0.0f, 0.0f, 0.0f, 1.0f}, 1.0f);
+// depth LESS (unless options say otherwise), cleared to options.clear and
+// depth 1, drawn in file order; colours clamped when stored. As the
+// reference program writes it, alpha is what was drawn when the triangles
+// have alpha or blending is on, and 1 (255) everywhere otherwise.
+template <class Colour>
+Stats render_raw(const RawTriangles& raw, BasicFramebuffer<Colour>& fb, const RawOptions& options = {}) {
     Options o;
     o.cull = CullMode::none;
-    o.path = Path::reference;  // raw colours may be anything (outside [0, 1], NaN), which only the reference takes
-    return draw_triangles(fb, std::span<const ClipVertex>(raw.vertices), o);
+    o.path = options.path;
+    o.threads = options.threads;
+    o.blend = options.blend;
+    o.depth_test = options.depth_test;
+    o.depth_write = options.depth_write;
+    fb.clear(options.clear, 1.0f);
+    const Stats stats = draw_triangles(fb, std::span<const ClipVertex>(raw.vertices), o);
+    if (!raw.has_alpha && options.blend == BlendMode::none)
+        for (Colour& px : fb.colour_pixels()) {
+            if constexpr (std::is_same_v<Colour, glm::vec4>)
+                px.a = 1.0f;
+            else
+                px.a = 255;
+        }
+    return stats;
 }
 
 }  // namespace scanrast
