@@ -7,11 +7,13 @@
 #include <doctest/doctest.h>
 
 #include "support/images.hpp"
+#include "support/random.hpp"
 
 #include <scanrast/blend.hpp>
 #include <scanrast/framebuffer.hpp>
 #include <scanrast/pipeline.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -280,4 +282,47 @@ TEST_CASE("a stack of translucent layers on RGBA32F: the closed form, bit for bi
     CHECK(fb.colour(2, 2) == glm::vec4(3.0f, 6.0f, 12.0f, 1.5f));
     for (int i = 0; i < 3; ++i) draw_layer(fb, glm::vec4(0.5f, 2.0f, 0.25f, 4.0f), BlendMode::multiply);
     CHECK(fb.colour(2, 2) == glm::vec4(0.375f, 48.0f, 0.1875f, 96.0f));
+}
+
+TEST_CASE("8-bit pixels, random values: every mode is the exact blend in double, rounded once (fixed seed)") {
+    // The oracle: the source clamped, dst = byte / 255, the equation in
+    // double, round half to even of x 255. Cases within 1e-3 of a tie are
+    // left out (float and double may round them apart).
+    const std::uint64_t seed = 1300;
+    CAPTURE(seed);
+    test_support::Rng rng(seed);
+    int compared = 0, skipped = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const BlendMode m = BlendMode(rng.below(5));
+        glm::vec4 src;
+        for (int c = 0; c < 4; ++c) src[c] = float(rng.uniform(-0.25, 1.25));
+        const Rgba8 dst{std::uint8_t(rng.below(256)), std::uint8_t(rng.below(256)), std::uint8_t(rng.below(256)),
+                        std::uint8_t(rng.below(256))};
+        const Rgba8 got = blended8(dst, src, m);
+        const std::array<int, 4> d{dst.r, dst.g, dst.b, dst.a}, g{got.r, got.g, got.b, got.a};
+        const double sa = std::clamp(double(src.a), 0.0, 1.0);
+        for (int c = 0; c < 4; ++c) {
+            const double s = std::clamp(double(src[c]), 0.0, 1.0), dd = d[std::size_t(c)] / 255.0;
+            const double r = m == BlendMode::none            ? s
+                             : m == BlendMode::alpha         ? s * sa + dd * (1.0 - sa)
+                             : m == BlendMode::premultiplied ? s + dd * (1.0 - sa)
+                             : m == BlendMode::additive      ? s + dd
+                                                             : s * dd;
+            const double units = std::clamp(r, 0.0, 1.0) * 255.0;
+            if (std::abs(units - std::floor(units) - 0.5) < 1e-3) {
+                ++skipped;
+                continue;
+            }
+            ++compared;
+            if (g[std::size_t(c)] != int(std::lround(units))) {
+                CAPTURE(i);
+                CAPTURE(c);
+                CAPTURE(scanrast::blend_name(m));
+                CAPTURE(units);
+                CHECK(g[std::size_t(c)] == int(std::lround(units)));
+            }
+        }
+    }
+    CHECK(compared > 790000);
+    CHECK(skipped < 2000);
 }

@@ -354,3 +354,14 @@ TEST_CASE("raw options: a bad value is exit code 2 and one line naming it") {
     check_bad("raw " + quads + " " + out, "blend-quads.txt:2: expected 21 numbers (3 x 'x y z w r g b'), found 24");
     check_bad(raw + "--format xyzwrgba", "opaque.txt:2: expected 24 numbers (3 x 'x y z w r g b a'), found 21");
 }
+
+TEST_CASE("write_image: a BGRA8 framebuffer is written in RGBA order, alpha as stored") {
+    scanrast::FramebufferBgra8 fb(3, 2);
+    fb.clear({0.2f, 0.4f, 0.6f, 0.5f});
+    fb.colour(2, 0) = scanrast::Bgra8{255, 0, 10, 20};  // blue 255, red 10
+    const std::string png = (work_dir / "bgra.png").string();
+    scanrast::write_image(png, fb);
+    const scanrast::Framebuffer got = scanrast::read_image_rgba8(png);
+    CHECK(got.colour(0, 0) == scanrast::Rgba8{51, 102, 153, 128});
+    CHECK(got.colour(2, 0) == scanrast::Rgba8{10, 0, 255, 20});
+}

@@ -6,9 +6,11 @@
 #include "../detail/config.hpp"
 #if SCANRAST_CXX20
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <OpenImageIO/imageio.h>
@@ -27,13 +29,22 @@ public:
 
 namespace detail {
 inline OIIO::TypeDesc oiio_type(const Rgba8*) { return OIIO::TypeDesc::UINT8; }
+inline OIIO::TypeDesc oiio_type(const Bgra8*) { return OIIO::TypeDesc::UINT8; }  // not reached: swizzled first
 inline OIIO::TypeDesc oiio_type(const glm::vec4*) { return OIIO::TypeDesc::FLOAT; }
 }  // namespace detail
 
-// Writes the colour buffer, top row first, 4 channels, to `path`. 8-bit
-// buffers are stored as they are; float buffers keep float precision where
-// the format has it and are converted by OIIO where it has not.
+// Writes the colour buffer, top row first, 4 channels (R, G, B, A), to
+// `path`. 8-bit buffers are stored as they are (BGRA8 put in RGBA order);
+// float buffers keep float precision where the format has it and are
+// converted by OIIO where it has not.
 template <class Colour> void write_image(const std::string& path, const BasicFramebuffer<Colour>& fb) {
+    if constexpr (std::is_same_v<Colour, Bgra8>) {
+        Framebuffer rgba(fb.width(), fb.height());
+        std::transform(fb.colour_pixels().begin(), fb.colour_pixels().end(), rgba.colour_pixels().begin(), [](Bgra8 p) {
+            return Rgba8{p.r, p.g, p.b, p.a};
+        });
+        return write_image(path, rgba);
+    }
     auto out = OIIO::ImageOutput::create(path);
     if (!out) throw image_error("cannot write an image to " + path + ": " + OIIO::geterror());
     const OIIO::TypeDesc type = detail::oiio_type(static_cast<const Colour*>(nullptr));
