@@ -39,7 +39,7 @@ struct Kernels {
 
 }  // namespace scanrast::fast
 
-#define SCANRAST_PASS_INCLUDE "pass/kernels.hpp"
+#define SCANRAST_PASS_INCLUDE "kernels.hpp"  // found beside fast/pass/one_pass.hpp, which includes it
 #include "foreach_pass.hpp"
 
 namespace scanrast::fast {

@@ -1,8 +1,11 @@
 // Compiles the header named by SCANRAST_PASS_INCLUDE once per pass of the
 // fast path (see fast/targets.hpp), as Highway's foreach_target.h does:
 //
-//   #define SCANRAST_PASS_INCLUDE "my_kernels.hpp"
+//   #define SCANRAST_PASS_INCLUDE "myproject/my_kernels.hpp"
 //   #include <scanrast/fast/foreach_pass.hpp>
+//
+// The name is included from scanrast/fast/pass/one_pass.hpp: give it as a
+// path from a directory of the include path (as <...> would find it).
 //
 // For each pass the header sees, and may use:
 //   SCANRAST_PASS_WIDTH  16, 8, 4 or 1
@@ -13,7 +16,8 @@
 //   SCANRAST_PASS_ATTR   the target attribute; GCC does not give a target
 //                        region's instruction set to a friend function
 //                        defined in a class, so such friends need it
-//   SCANRAST_PASS_AVX512VL, _AVX512BW, _AVX512CD: 1 where the pass has them
+//   SCANRAST_PASS_AVX512 (and _AVX512VL, _AVX512BW, _AVX512CD): 1 where
+//                        the pass has them, else 0
 // and is compiled inside a target region: every function it defines gets
 // the pass's instruction set. A template defined outside the region gets
 // none, even when instantiated inside it, so everything that touches lanes
@@ -32,97 +36,32 @@
 #if SCANRAST_PASS_BUILT_16
 #define SCANRAST_PASS_WIDTH 16
 #define SCANRAST_PASS_NS avx512
-#define SCANRAST_PASS_AVX512VL 1
-#define SCANRAST_PASS_AVX512BW 1
-#define SCANRAST_PASS_AVX512CD 1
-#define SCANRAST_PASS_ATTR __attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,avx512cd,avx2,fma,bmi,bmi2,popcnt")))
-#if SCANRAST_STATIC_WIDTH < 16
-#if defined(__clang__)
-#pragma clang attribute push(__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,avx512cd,avx2,fma,bmi,bmi2,popcnt"))), \
-                             apply_to = function)
-#else
-#pragma GCC push_options
-#pragma GCC target("avx512f,avx512bw,avx512dq,avx512vl,avx512cd,avx2,fma,bmi,bmi2,popcnt")
-#endif
-#endif
-#include SCANRAST_PASS_INCLUDE
-#if SCANRAST_STATIC_WIDTH < 16
-#if defined(__clang__)
-#pragma clang attribute pop
-#else
-#pragma GCC pop_options
-#endif
-#endif
-#undef SCANRAST_PASS_WIDTH
-#undef SCANRAST_PASS_NS
-#undef SCANRAST_PASS_AVX512VL
-#undef SCANRAST_PASS_AVX512BW
-#undef SCANRAST_PASS_AVX512CD
-#undef SCANRAST_PASS_ATTR
+#define SCANRAST_PASS_TARGET "avx512f,avx512bw,avx512dq,avx512vl,avx512cd,avx2,fma,bmi,bmi2,popcnt"
+#define SCANRAST_PASS_AVX512 1
+#include "pass/one_pass.hpp"
 #endif
 
 #if SCANRAST_PASS_BUILT_8
 #define SCANRAST_PASS_WIDTH 8
 #define SCANRAST_PASS_NS avx2
-#define SCANRAST_PASS_AVX512VL 0
-#define SCANRAST_PASS_AVX512BW 0
-#define SCANRAST_PASS_AVX512CD 0
-#define SCANRAST_PASS_ATTR __attribute__((target("avx2,fma,bmi,bmi2,popcnt")))
-#if SCANRAST_STATIC_WIDTH < 8
-#if defined(__clang__)
-#pragma clang attribute push(__attribute__((target("avx2,fma,bmi,bmi2,popcnt"))), apply_to = function)
-#else
-#pragma GCC push_options
-#pragma GCC target("avx2,fma,bmi,bmi2,popcnt")
-#endif
-#endif
-#include SCANRAST_PASS_INCLUDE
-#if SCANRAST_STATIC_WIDTH < 8
-#if defined(__clang__)
-#pragma clang attribute pop
-#else
-#pragma GCC pop_options
-#endif
-#endif
-#undef SCANRAST_PASS_WIDTH
-#undef SCANRAST_PASS_NS
-#undef SCANRAST_PASS_AVX512VL
-#undef SCANRAST_PASS_AVX512BW
-#undef SCANRAST_PASS_AVX512CD
-#undef SCANRAST_PASS_ATTR
+#define SCANRAST_PASS_TARGET "avx2,fma,bmi,bmi2,popcnt"
+#define SCANRAST_PASS_AVX512 0
+#include "pass/one_pass.hpp"
 #endif
 
-// SSE2 and scalar: x86-64's baseline, no region.
+// SSE2 and scalar: x86-64's baseline, no target.
 #if SCANRAST_PASS_BUILT_4
 #define SCANRAST_PASS_WIDTH 4
 #define SCANRAST_PASS_NS sse2
-#define SCANRAST_PASS_AVX512VL 0
-#define SCANRAST_PASS_AVX512BW 0
-#define SCANRAST_PASS_AVX512CD 0
-#define SCANRAST_PASS_ATTR
-#include SCANRAST_PASS_INCLUDE
-#undef SCANRAST_PASS_WIDTH
-#undef SCANRAST_PASS_NS
-#undef SCANRAST_PASS_AVX512VL
-#undef SCANRAST_PASS_AVX512BW
-#undef SCANRAST_PASS_AVX512CD
-#undef SCANRAST_PASS_ATTR
+#define SCANRAST_PASS_AVX512 0
+#include "pass/one_pass.hpp"
 #endif
 
 #if SCANRAST_PASS_BUILT_1
 #define SCANRAST_PASS_WIDTH 1
 #define SCANRAST_PASS_NS scalar
-#define SCANRAST_PASS_AVX512VL 0
-#define SCANRAST_PASS_AVX512BW 0
-#define SCANRAST_PASS_AVX512CD 0
-#define SCANRAST_PASS_ATTR
-#include SCANRAST_PASS_INCLUDE
-#undef SCANRAST_PASS_WIDTH
-#undef SCANRAST_PASS_NS
-#undef SCANRAST_PASS_AVX512VL
-#undef SCANRAST_PASS_AVX512BW
-#undef SCANRAST_PASS_AVX512CD
-#undef SCANRAST_PASS_ATTR
+#define SCANRAST_PASS_AVX512 0
+#include "pass/one_pass.hpp"
 #endif
 
 #undef SCANRAST_PASS_INCLUDE
