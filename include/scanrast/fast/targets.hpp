@@ -131,6 +131,19 @@
 #endif
 #define SCANRAST_ROWS_INLINE SCANRAST_LANE_INLINE
 
+// Before a loop of a few fixed steps over an array of lanes (the K batches
+// lit side by side, a triangle's 3 edges, the interpolation planes): fully
+// unrolled, the lanes stay in registers. GCC unrolls such loops at -O3 (loop
+// peeling) but not at -O2, where they ran through the stack: dense drew 20 %
+// slower at -O2 than at -O3 without this.
+#if defined(__clang__)
+#define SCANRAST_UNROLL _Pragma("unroll")
+#elif defined(__GNUC__)
+#define SCANRAST_UNROLL _Pragma("GCC unroll 16")
+#else
+#define SCANRAST_UNROLL
+#endif
+
 namespace scanrast::fast {
 
 // Whether this CPU (and its operating system, which must save the wider

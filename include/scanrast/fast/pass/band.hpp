@@ -71,6 +71,7 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
         if (!lit && rasterize_tiny(s.v[rec.v[0]], s.v[rec.v[1]], s.v[rec.v[2]], draw.raster, provoking, bt, counts))
             continue;
         FastTriangle t;
+        SCANRAST_UNROLL
         for (int k = 0; k < 3; ++k) {
             const std::uint32_t j = rec.v[k];
             const PackedVertex& pv = s.v[j];
@@ -80,6 +81,7 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
             if (lit) {
                 const EyeVertex& e = s.eye[j];
                 const float a[6] = {e.px, e.py, e.pz, e.nx, e.ny, e.nz};
+                SCANRAST_UNROLL
                 for (int q = 0; q < 6; ++q) t.eye[q][k] = a[q];
             }
         }

@@ -17,8 +17,9 @@ inline void append_lanes(EntryList& list, simd::I entries, std::uint32_t lanes) 
 // the chunk, their pixel boxes [x0, x1) x [y0, y1), counter-clockwise
 // where set in `ccw`. Each band's entries are compressed into its list in
 // lane order.
-inline void bin_mesh_lanes(TriChunk& c, const PixelRect& scissor, simd::I x0, simd::I y0, simd::I x1, simd::I y1,
-                           std::uint32_t ccw, std::uint32_t lanes, std::size_t at, int bands) {
+SCANRAST_LANE_INLINE void bin_mesh_lanes(TriChunk& c, const PixelRect& scissor, simd::I x0, simd::I y0, simd::I x1,
+                                         simd::I y1, std::uint32_t ccw, std::uint32_t lanes, std::size_t at,
+                                         int bands) {
     using simd::I;
     using simd::M;
     constexpr int N = simd::width;
@@ -58,8 +59,8 @@ inline void bin_mesh_lanes(TriChunk& c, const PixelRect& scissor, simd::I x0, si
 // tested with the rasterizer's exact edge functions and fill rule, one
 // triangle per lane, in 32 bits: such a box means an extent below 5
 // pixels, so every product is below 2^22.
-inline std::uint32_t covers_no_pixel(simd::I xa, simd::I ya, simd::I xb, simd::I yb, simd::I xc, simd::I yc, simd::I x0,
-                                     simd::I y0, simd::I w, simd::I h) {
+SCANRAST_LANE_INLINE std::uint32_t covers_no_pixel(simd::I xa, simd::I ya, simd::I xb, simd::I yb, simd::I xc,
+                                                   simd::I yc, simd::I x0, simd::I y0, simd::I w, simd::I h) {
     using simd::I;
     using simd::M;
     const I zero = I::set1(0), four = I::set1(4);
@@ -171,6 +172,7 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
                 pos = (area >= I::set1(1)).bits();
                 neg = (I::set1(-1) >= area).bits();
             } else {
+                SCANRAST_UNROLL
                 for (int h = 0; h < N; h += DW) {
                     using simd::D;
                     const D area = signed_area2(D::load_int(x[0] + h), D::load_int(y[0] + h), D::load_int(x[1] + h),
@@ -224,7 +226,26 @@ inline std::uint32_t light_indexed(FastDraw& d, std::size_t begin, std::size_t e
     const std::uint32_t* idx = d.indices;
     const std::size_t n = d.vertex_count;
     std::uint32_t lo = UINT32_MAX, hi = 0;
-    for (std::size_t k = 3 * begin; k < 3 * end; ++k) {
+    std::size_t k = 3 * begin;
+    {
+        // In lanes (GCC vectorizes the plain loop at -O3 only): unsigned order
+        // is the signed order of the values with their top bit flipped.
+        using simd::I;
+        constexpr int N = simd::width;
+        const I flip = I::set1(INT32_MIN);
+        I vlo = I::set1(INT32_MAX), vhi = I::set1(INT32_MIN);
+        for (; k + std::size_t(N) <= 3 * end; k += std::size_t(N)) {
+            const I v = I::load(reinterpret_cast<const std::int32_t*>(idx + k)) + flip;
+            vlo = simd::min(vlo, v), vhi = simd::max(vhi, v);
+        }
+        alignas(64) std::int32_t a[N], b[N];
+        vlo.store(a), vhi.store(b);
+        for (int j = 0; j < N; ++j) {
+            lo = std::min(lo, std::uint32_t(a[j]) ^ 0x80000000u);
+            hi = std::max(hi, std::uint32_t(b[j]) ^ 0x80000000u);
+        }
+    }
+    for (; k < 3 * end; ++k) {
         lo = std::min(lo, idx[k]);
         hi = std::max(hi, idx[k]);
     }

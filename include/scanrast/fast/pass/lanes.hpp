@@ -160,17 +160,20 @@ SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
 // two halves.
 inline void transpose_records8(const F (&rows)[8], __m512 (&pairs)[8]) {
     __m512 t[8], u[8];
+    SCANRAST_UNROLL
     for (int k = 0; k < 4; ++k) {
         t[2 * k] = _mm512_unpacklo_ps(rows[2 * k].v, rows[2 * k + 1].v);
         t[2 * k + 1] = _mm512_unpackhi_ps(rows[2 * k].v, rows[2 * k + 1].v);
     }
     // u[j], u[4 + j]: values 0-3 and 4-7 of record 4 L + j, in 128-bit lane L.
+    SCANRAST_UNROLL
     for (int h = 0; h < 2; ++h) {
         u[4 * h] = _mm512_shuffle_ps(t[4 * h], t[4 * h + 2], _MM_SHUFFLE(1, 0, 1, 0));
         u[4 * h + 1] = _mm512_shuffle_ps(t[4 * h], t[4 * h + 2], _MM_SHUFFLE(3, 2, 3, 2));
         u[4 * h + 2] = _mm512_shuffle_ps(t[4 * h + 1], t[4 * h + 3], _MM_SHUFFLE(1, 0, 1, 0));
         u[4 * h + 3] = _mm512_shuffle_ps(t[4 * h + 1], t[4 * h + 3], _MM_SHUFFLE(3, 2, 3, 2));
     }
+    SCANRAST_UNROLL
     for (int j = 0; j < 4; j += 2) {  // records 4 L + j and 4 L + j + 1 in one vector
         const __m512 a01 = _mm512_shuffle_f32x4(u[j], u[4 + j], _MM_SHUFFLE(1, 0, 1, 0));
         const __m512 b01 = _mm512_shuffle_f32x4(u[j + 1], u[5 + j], _MM_SHUFFLE(1, 0, 1, 0));
@@ -184,17 +187,18 @@ inline void transpose_records8(const F (&rows)[8], __m512 (&pairs)[8]) {
 }
 // `width` records of eight 32-bit values: record i (at dst + 32 i bytes)
 // holds lane i of rows[0..7].
-inline void store_records8(const F (&rows)[8], void* dst) {
+SCANRAST_ROWS_INLINE void store_records8(const F (&rows)[8], void* dst) {
     __m512 pairs[8];
     transpose_records8(rows, pairs);
     float* out = static_cast<float*>(dst);
+    SCANRAST_UNROLL
     for (int p = 0; p < 8; ++p) _mm512_storeu_ps(out + 16 * p, pairs[p]);
 }
 // `width` records of six 32-bit values: record i (at dst + 24 i bytes)
 // holds lane i of rows[0..5]. Transposed as eight-value records, then each
 // output vector (16 values, parts of three records) gathered from the two
 // record pairs it spans by one two-source permute.
-inline void store_records6(const F (&rows)[6], void* dst) {
+SCANRAST_ROWS_INLINE void store_records6(const F (&rows)[6], void* dst) {
     const F zero = F::set1(0.0f);
     const F rows8[8] = {rows[0], rows[1], rows[2], rows[3], rows[4], rows[5], zero, zero};
     __m512 pairs[8];
@@ -207,8 +211,10 @@ inline void store_records6(const F (&rows)[6], void* dst) {
     };
     static constexpr Table table = [] {
         Table t{};
+        SCANRAST_UNROLL
         for (int j = 0; j < 6; ++j) {
             t.first[j] = 16 * j / 12;
+            SCANRAST_UNROLL
             for (int k = 0; k < 16; ++k) {
                 const int w = 16 * j + k, record = w / 6;
                 t.index[j][k] = (record / 2 - t.first[j]) * 16 + record % 2 * 8 + w % 6;
@@ -217,6 +223,7 @@ inline void store_records6(const F (&rows)[6], void* dst) {
         return t;
     }();
     float* out = static_cast<float*>(dst);
+    SCANRAST_UNROLL
     for (int j = 0; j < 6; ++j) {
         const __m512i index = _mm512_loadu_si512(table.index[j]);
         const int p = table.first[j];
@@ -229,6 +236,7 @@ inline void load_vec3(const float* p, F& x, F& y, F& z) {
     const __m512 v0 = _mm512_loadu_ps(p), v1 = _mm512_loadu_ps(p + 16), v2 = _mm512_loadu_ps(p + 32);
     const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
     F* out[3] = {&x, &y, &z};
+    SCANRAST_UNROLL
     for (int c = 0; c < 3; ++c) {
         // Element e = 3 i + c of the 48: from v0, v1 (e < 32), else from v2.
         const __m512i e = _mm512_add_epi32(_mm512_mullo_epi32(lane, _mm512_set1_epi32(3)), _mm512_set1_epi32(c));
@@ -357,13 +365,15 @@ SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
     return {_mm256_shuffle_epi8(_mm256_packus_epi16(rb, ga), order)};
 }
 // `width` records of eight 32-bit values: record i holds lane i of rows[0..7].
-inline void store_records8(const F (&rows)[8], void* dst) {
+SCANRAST_ROWS_INLINE void store_records8(const F (&rows)[8], void* dst) {
     __m256 t[8], u[8];
+    SCANRAST_UNROLL
     for (int k = 0; k < 4; ++k) {
         t[2 * k] = _mm256_unpacklo_ps(rows[2 * k].v, rows[2 * k + 1].v);
         t[2 * k + 1] = _mm256_unpackhi_ps(rows[2 * k].v, rows[2 * k + 1].v);
     }
     // u[j], u[4 + j]: values 0-3 and 4-7 of record 4 L + j, in 128-bit lane L.
+    SCANRAST_UNROLL
     for (int h = 0; h < 2; ++h) {
         u[4 * h] = _mm256_shuffle_ps(t[4 * h], t[4 * h + 2], _MM_SHUFFLE(1, 0, 1, 0));
         u[4 * h + 1] = _mm256_shuffle_ps(t[4 * h], t[4 * h + 2], _MM_SHUFFLE(3, 2, 3, 2));
@@ -371,6 +381,7 @@ inline void store_records8(const F (&rows)[8], void* dst) {
         u[4 * h + 3] = _mm256_shuffle_ps(t[4 * h + 1], t[4 * h + 3], _MM_SHUFFLE(3, 2, 3, 2));
     }
     float* out = static_cast<float*>(dst);
+    SCANRAST_UNROLL
     for (int j = 0; j < 4; ++j) {
         _mm256_storeu_ps(out + 8 * j, _mm256_permute2f128_ps(u[j], u[4 + j], 0x20));
         _mm256_storeu_ps(out + 8 * (4 + j), _mm256_permute2f128_ps(u[j], u[4 + j], 0x31));
@@ -420,6 +431,7 @@ struct F {
     static F load(const float* p, M m) {
         if (m.all()) return load(p);
         alignas(16) float t[4] = {0, 0, 0, 0};
+        SCANRAST_UNROLL
         for (int i = 0; i < 4; ++i)
             if (m.bits() & (1u << i)) t[i] = p[i];
         return {_mm_load_ps(t)};
@@ -429,6 +441,7 @@ struct F {
         if (m.all()) return store(p);
         alignas(16) float t[4];
         _mm_store_ps(t, v);
+        SCANRAST_UNROLL
         for (int i = 0; i < 4; ++i)
             if (m.bits() & (1u << i)) p[i] = t[i];
     }
@@ -465,6 +478,7 @@ struct I {
         if (m.all()) return _mm_storeu_si128(reinterpret_cast<__m128i*>(p), v);
         alignas(16) std::uint32_t t[4];
         _mm_store_si128(reinterpret_cast<__m128i*>(t), v);
+        SCANRAST_UNROLL
         for (int i = 0; i < 4; ++i)
             if (m.bits() & (1u << i)) std::memcpy(p + i, t + i, 4);  // p may point into RGBA8 pixels
     }
@@ -512,8 +526,9 @@ SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
     return {_mm_unpacklo_epi16(y, _mm_srli_si128(y, 8))};
 }
 // `width` records of eight 32-bit values: record i holds lane i of rows[0..7].
-inline void store_records8(const F (&rows)[8], void* dst) {
+SCANRAST_ROWS_INLINE void store_records8(const F (&rows)[8], void* dst) {
     float* out = static_cast<float*>(dst);
+    SCANRAST_UNROLL
     for (int h = 0; h < 2; ++h) {  // values 0-3, then 4-7: a 4 x 4 transpose each
         __m128 r0 = rows[4 * h].v, r1 = rows[4 * h + 1].v, r2 = rows[4 * h + 2].v, r3 = rows[4 * h + 3].v;
         _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
@@ -641,7 +656,8 @@ SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
     const auto sat = [](std::int32_t c) { return std::uint32_t(c < 0 ? 0 : c > 255 ? 255 : c); };
     return {std::int32_t(sat(r.v) | sat(g.v) << 8 | sat(b.v) << 16 | 0xff000000u)};
 }
-inline void store_records8(const F (&rows)[8], void* dst) {
+SCANRAST_ROWS_INLINE void store_records8(const F (&rows)[8], void* dst) {
+    SCANRAST_UNROLL
     for (int r = 0; r < 8; ++r) std::memcpy(static_cast<char*>(dst) + 4 * r, &rows[r].v, 4);
 }
 struct D {
@@ -667,18 +683,20 @@ inline D max(D a, D b) { return {b.v > a.v ? b.v : a.v}; }
 #if SCANRAST_PASS_WIDTH != 16
 // `width` records of six 32-bit values: record i (at dst + 24 i bytes)
 // holds lane i of rows[0..5].
-inline void store_records6(const F (&rows)[6], void* dst) {
+SCANRAST_ROWS_INLINE void store_records6(const F (&rows)[6], void* dst) {
     const F zero = F::set1(0.0f);
     const F rows8[8] = {rows[0], rows[1], rows[2], rows[3], rows[4], rows[5], zero, zero};
     alignas(64) float records[8 * width];
     store_records8(rows8, records);
+    SCANRAST_UNROLL
     for (int i = 0; i < width; ++i) std::memcpy(static_cast<char*>(dst) + 24 * i, records + 8 * i, 24);
 }
 // Lanes x, y, z of `width` consecutive 3-float records at p.
 inline void load_vec3(const float* p, F& x, F& y, F& z) {
     alignas(64) float a[3][width];
-    for (int i = 0; i < width; ++i)
-        for (int c = 0; c < 3; ++c) a[c][i] = p[3 * i + c];
+    SCANRAST_UNROLL
+    for (int i = 0; i < width; ++i) SCANRAST_UNROLL
+    for (int c = 0; c < 3; ++c) a[c][i] = p[3 * i + c];
     x = F::load(a[0]), y = F::load(a[1]), z = F::load(a[2]);
 }
 #endif
@@ -725,8 +743,9 @@ inline void load_int3(const std::int32_t* p, I& a, I& b, I& c) {
     a = as_int(x), b = as_int(y), c = as_int(z);
 #else
     alignas(64) std::int32_t t[3][width];
-    for (int i = 0; i < width; ++i)
-        for (int k = 0; k < 3; ++k) t[k][i] = p[3 * i + k];
+    SCANRAST_UNROLL
+    for (int i = 0; i < width; ++i) SCANRAST_UNROLL
+    for (int k = 0; k < 3; ++k) t[k][i] = p[3 * i + k];
     a = I::load(t[0]), b = I::load(t[1]), c = I::load(t[2]);
 #endif
 }

@@ -105,16 +105,18 @@ struct LanePlanes {
           flat_shaded(s.shading == Shading::flat),
           lit(lighting) {
         float q[3];
+        SCANRAST_UNROLL
         for (int i = 0; i < 3; ++i) q[i] = perspective ? t.inv_w[i] : 1.0f;
         const ColourPlanes<float> c = colour_planes(t.z, q, t.r, t.g, t.b, perspective);
         plane[0] = broadcast(c.z), plane[1] = broadcast(c.q);
         if (flat_shaded) {
+            SCANRAST_UNROLL
             for (int k = 0; k < 3; ++k) flat[k] = simd::F::set1(provoking[k]);
         } else {
             plane[2] = broadcast(c.r), plane[3] = broadcast(c.g), plane[4] = broadcast(c.b);
         }
-        if (lit)
-            for (int k = 0; k < 6; ++k) plane[5 + k] = broadcast(numerator_plane(t.eye[k], q));
+        if (lit) SCANRAST_UNROLL
+        for (int k = 0; k < 6; ++k) plane[5 + k] = broadcast(numerator_plane(t.eye[k], q));
     }
 };
 
@@ -174,6 +176,7 @@ SCANRAST_LANE_INLINE LaneEdges lane_edges(const simd::I (&x)[3], const simd::I (
     using simd::I;
     const I zero = I::set1(0);
     LaneEdges e;
+    SCANRAST_UNROLL
     for (int i = 0; i < 3; ++i) {
         const int a = (i + 1) % 3, b = (i + 2) % 3;
         const I dx = x[b] - x[a], dy = y[b] - y[a];
@@ -193,16 +196,20 @@ SCANRAST_LANE_INLINE simd::I tile_coverage(const LaneEdges& e, simd::I w, simd::
     using simd::M;
     const I zero = I::set1(0);
     I masks = zero, row[3];
+    SCANRAST_UNROLL
     for (int i = 0; i < 3; ++i) row[i] = e.at[i] + e.bias[i];
+    SCANRAST_UNROLL
     for (int py = 0; py < 4; ++py) {
         const M rows = lanes & (h >= I::set1(py + 1));
         I e0 = row[0], e1 = row[1], e2 = row[2];
+        SCANRAST_UNROLL
         for (int px = 0; px < 4; ++px) {
             const M cover = rows & (w >= I::set1(px + 1)) & ((e0 | e1 | e2) >= zero);
             masks = masks | simd::as_int(
                                 simd::select(cover, simd::as_float(I::set1(1 << (4 * py + px))), simd::as_float(zero)));
             e0 = e0 + e.step_x[0], e1 = e1 + e.step_x[1], e2 = e2 + e.step_x[2];
         }
+        SCANRAST_UNROLL
         for (int i = 0; i < 3; ++i) row[i] = row[i] + e.step_y[i];
     }
     return masks;
@@ -338,6 +345,7 @@ SCANRAST_LANE_INLINE bool rasterize_tiny(const PackedVertex& v0, const PackedVer
         const I lx = I::ramp() & I::set1(tile_width - 1), ly = I::ramp().shr<2>();
         I e[3], threshold[3];
         std::int32_t step_x[3], step_y[3];
+        SCANRAST_UNROLL
         for (int i = 0; i < 3; ++i) {
             const PackedVertex &a = *v[(i + 1) % 3], &b = *v[(i + 2) % 3];
             const EdgeFunction f = edge_function(a.x, a.y, b.x, b.y);
@@ -352,6 +360,7 @@ SCANRAST_LANE_INLINE bool rasterize_tiny(const PackedVertex& v0, const PackedVer
         for (int ty = 0; ty < h; ty += tile_height)
             for (int tx = 0; tx < w; tx += tile_width) {
                 I te[3];
+                SCANRAST_UNROLL
                 for (int i = 0; i < 3; ++i) te[i] = e[i] + I::set1(step_x[i] * tx + step_y[i] * ty);
                 tiny_tile<Func>(v0, v1, v2, s, provoking, bt, x0 + tx, y0 + ty, w - tx, h - ty, te, threshold, counts);
             }
@@ -363,6 +372,7 @@ SCANRAST_LANE_INLINE bool rasterize_tiny(const PackedVertex& v0, const PackedVer
 inline TriangleSetup span_setup(const EdgeFunction (&e)[3], const PixelRect& box) noexcept {
     TriangleSetup ts;
     ts.bounds = box;
+    SCANRAST_UNROLL
     for (int i = 0; i < 3; ++i) ts.edges[std::size_t(i)] = e[i];
     return ts;
 }
@@ -382,6 +392,7 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
     const bool divide = perspective && !flat, depth_test = s.depth_test, depth_write = s.depth_write;
     // The planes (colour_planes) of z, q and 255 times the colour, in double.
     double vz[3], vq[3], vr[3], vg[3], vb[3];
+    SCANRAST_UNROLL
     for (int i = 0; i < 3; ++i) {
         vz[i] = t.z[i], vq[i] = perspective ? double(t.inv_w[i]) : 1.0;
         vr[i] = 255.0 * double(t.r[i]), vg[i] = 255.0 * double(t.g[i]), vb[i] = 255.0 * double(t.b[i]);
@@ -391,6 +402,7 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
     const double inv_area = 1.0 / double(area);
     const double dl1 = double(e[1].a) * inv_area, dl2 = double(e[2].a) * inv_area;  // barycentrics per pixel in x
     F step[5];
+    SCANRAST_UNROLL
     for (int a = 0; a < 5; ++a) step[a] = F::set1(float(v[a].d1 * dl1 + v[a].d2 * dl2));
     const I flat_rgba = simd::pack_rgba8(simd::round_to_int(F::set1(provoking[0] * 255.0f)),
                                          simd::round_to_int(F::set1(provoking[1] * 255.0f)),
@@ -400,6 +412,7 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
         const int py = span.y;
         const double l1 = double(e[1](span.x0, py)) * inv_area, l2 = double(e[2](span.x0, py)) * inv_area;
         F at[5];
+        SCANRAST_UNROLL
         for (int a = 0; a < 5; ++a) at[a] = F::set1(float(v[a].base + l1 * v[a].d1 + l2 * v[a].d2));
         const std::size_t row = std::size_t(memory_row(bt.height, py)) * std::size_t(bt.width);
         std::uint32_t* colour = bt.colour + row;
@@ -444,6 +457,7 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
     constexpr int N = simd::width;
     ShadeCounts counts;
     EdgeFunction e[3];
+    SCANRAST_UNROLL
     for (int i = 0; i < 3; ++i) {
         const int a = (i + 1) % 3, b = (i + 2) % 3;
         e[i] = edge_function(t.x[a], t.y[a], t.x[b], t.y[b]);
@@ -461,6 +475,7 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
         // Every edge value inside the box fits in int32: test pixels in lanes.
         std::int32_t step_x[3], step_y[3];
         std::int32_t row0[3];
+        SCANRAST_UNROLL
         for (int i = 0; i < 3; ++i) {
             step_x[i] = std::int32_t(e[i].a);
             step_y[i] = std::int32_t(e[i].b);
@@ -471,6 +486,7 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
         // negative (the sign bit of their or).
         const I zero = I::set1(0);
         I lane_x[3], vector_x[3];
+        SCANRAST_UNROLL
         for (int i = 0; i < 3; ++i) {
             lane_x[i] = I::ramp() * I::set1(step_x[i]);
             vector_x[i] = I::set1(step_x[i] * N);

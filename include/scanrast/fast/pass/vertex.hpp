@@ -56,10 +56,12 @@ inline V3 transform(const glm::mat3& m, const V3& n) {
 template <std::size_t K> inline void unit_or_zero(V3 (&v)[K]) {
     F len2[K];
     bool ordinary = true;
+    SCANRAST_UNROLL
     for (std::size_t j = 0; j < K; ++j) {
         len2[j] = dot(v[j], v[j]);
         ordinary = ordinary && ((len2[j] > F::set1(1e-30f)) & (len2[j] < F::set1(1e30f))).all();
     }
+    SCANRAST_UNROLL
     for (std::size_t j = 0; j < K; ++j) v[j] = ordinary ? v[j] * simd::rsqrt(len2[j]) : unit_or_zero(v[j]);
 }
 
@@ -72,27 +74,32 @@ inline void illuminate(const VertexUniforms& u, const V3 (&p)[K], const V3 (&n)[
     const Material& m = u.material;
     const F zero = F::set1(0.0f), one = F::set1(1.0f), shininess = F::set1(m.shininess);
     V3 c[K], view[K];
+    SCANRAST_UNROLL
     for (std::size_t j = 0; j < K; ++j) {
         c[j] = splat(emission_and_global_ambient(m, u.global_ambient));
         view[j] = {zero - p[j].x, zero - p[j].y, zero - p[j].z};
     }
     unit_or_zero(view);
+    SCANRAST_UNROLL
     for (std::size_t j = 0; j < K; ++j)  // the eye itself: look along +z
         view[j].z = simd::select(dot(view[j], view[j]) == zero, one, view[j].z);
     for (const PreparedLight& light : u.lights_prepared) {
         V3 l[K];
         F k[K];  // attenuation x spot
         if (light.directional) {
+            SCANRAST_UNROLL
             for (std::size_t j = 0; j < K; ++j) l[j] = splat(light.direction), k[j] = one;
         } else {
             V3 towards[K];
             F d2[K], d[K];
             bool ordinary = true;
+            SCANRAST_UNROLL
             for (std::size_t j = 0; j < K; ++j) {
                 towards[j] = splat(light.position) - p[j];
                 d2[j] = dot(towards[j], towards[j]);
                 ordinary = ordinary && ((d2[j] > F::set1(1e-30f)) & (d2[j] < F::set1(1e30f))).all();
             }
+            SCANRAST_UNROLL
             for (std::size_t j = 0; j < K; ++j) {
                 if (ordinary) {  // the common case: 1 / d from one rsqrt, and d = d^2 / d
                     const F inv_d = simd::rsqrt(d2[j]);
@@ -105,10 +112,12 @@ inline void illuminate(const VertexUniforms& u, const V3 (&p)[K], const V3 (&n)[
                 }
             }
             const Attenuation& a = light.attenuation;
+            SCANRAST_UNROLL
             for (std::size_t j = 0; j < K; ++j)
                 k[j] = simd::rcp(
                     simd::fmadd(simd::fmadd(F::set1(a.quadratic), d[j], F::set1(a.linear)), d[j], F::set1(a.constant)));
             if (light.spot) {
+                SCANRAST_UNROLL
                 for (std::size_t j = 0; j < K; ++j) {
                     const F cos_angle = zero - dot(l[j], splat(light.axis));
                     const M inside = cos_angle >= F::set1(light.cos_cutoff);
@@ -119,19 +128,24 @@ inline void illuminate(const VertexUniforms& u, const V3 (&p)[K], const V3 (&n)[
             }
         }
         F n_dot_l[K], spec_base[K];
+        SCANRAST_UNROLL
         for (std::size_t j = 0; j < K; ++j) n_dot_l[j] = dot(n[j], l[j]);
         if (u.model == LightingModel::phong) {
+            SCANRAST_UNROLL
             for (std::size_t j = 0; j < K; ++j) {
                 const V3 r = n[j] * (F::set1(2.0f) * n_dot_l[j]) - l[j];  // mirror direction
                 spec_base[j] = simd::max(dot(view[j], r), zero);
             }
         } else {
             V3 h[K];  // Blinn's half vector
+            SCANRAST_UNROLL
             for (std::size_t j = 0; j < K; ++j) h[j] = l[j] + view[j];
             unit_or_zero(h);
+            SCANRAST_UNROLL
             for (std::size_t j = 0; j < K; ++j) spec_base[j] = simd::max(dot(n[j], h[j]), zero);
         }
         const glm::vec3 &ka = light.ka, &kd = light.kd, &ks = light.ks;
+        SCANRAST_UNROLL
         for (std::size_t j = 0; j < K; ++j) {
             const M lit = n_dot_l[j] > zero;
             const F spec = simd::select(lit, simd::pow(spec_base[j], shininess), zero);
@@ -143,6 +157,7 @@ inline void illuminate(const VertexUniforms& u, const V3 (&p)[K], const V3 (&n)[
             c[j].z = c[j].z + simd::fmadd(F::set1(ka.z), ambient_k, simd::fmadd(F::set1(kd.z), dk, F::set1(ks.z) * sk));
         }
     }
+    SCANRAST_UNROLL
     for (std::size_t j = 0; j < K; ++j) out[j] = {simd::clamp01(c[j].x), simd::clamp01(c[j].y), simd::clamp01(c[j].z)};
 }
 
@@ -269,9 +284,11 @@ inline std::uint32_t vertex_stage_lanes(const Mesh* mesh, const ClipVertex* clip
                 }
             }
             // The clip position, exactly as transform_point: exact products in double.
+            SCANRAST_UNROLL
             for (int h = 0; h < N; h += DW) {
                 const D x = D::load_float(px + h), y = D::load_float(py + h), z = D::load_float(pz + h);
                 float* dst[4] = {cx, cy, cz, cw};
+                SCANRAST_UNROLL
                 for (int r = 0; r < 4; ++r) {
                     const glm::mat4& m = u.mvp;
                     const D v =
@@ -286,6 +303,7 @@ inline std::uint32_t vertex_stage_lanes(const Mesh* mesh, const ClipVertex* clip
         inv_w.store(iws);
         simd::clamp01(simd::fmadd(F::load(cz) / w, F::set1(0.5f), F::set1(0.5f))).store(zs);
         // Snap (as snap_to_fixed) and outcode (as outcode), in double lanes.
+        SCANRAST_UNROLL
         for (int h = 0; h < N; h += DW) {
             (D::load_float(ndcx + h) * D::set1(sx) + D::set1(ox)).store_rounded(xs + h);
             (D::load_float(ndcy + h) * D::set1(sy) + D::set1(oy)).store_rounded(ys + h);
@@ -304,6 +322,7 @@ inline std::uint32_t vertex_stage_lanes(const Mesh* mesh, const ClipVertex* clip
             std::uint32_t outside = 0;
             for (const std::uint32_t plane : bits) outside |= plane;
             if (outside == 0) {  // the common case: every lane inside every plane
+                SCANRAST_UNROLL
                 for (int j = 0; j < DW; ++j) code[h + j] = 0;
                 continue;
             }
@@ -311,6 +330,7 @@ inline std::uint32_t vertex_stage_lanes(const Mesh* mesh, const ClipVertex* clip
             std::uint64_t low = 0, high = 0;
             for (int plane = 0; plane < 8; ++plane) low |= spread_bits(bits[plane]) << plane;
             for (int plane = 8; plane < 11; ++plane) high |= spread_bits(bits[plane]) << (plane - 8);
+            SCANRAST_UNROLL
             for (int j = 0; j < DW; ++j)
                 code[h + j] = std::uint32_t(((low >> (8 * j)) & 0xffu) | (((high >> (8 * j)) & 0xffu) << 8));
         }
