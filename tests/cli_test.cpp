@@ -365,3 +365,24 @@ TEST_CASE("write_image: a BGRA8 framebuffer is written in RGBA order, alpha as s
     CHECK(got.colour(0, 0) == scanrast::Rgba8{51, 102, 153, 128});
     CHECK(got.colour(2, 0) == scanrast::Rgba8{10, 0, 255, 20});
 }
+
+TEST_CASE("bench --shading flat|gouraud|phong: the reference program's line on stdout, the shading on stderr") {
+    fs::create_directories(work_dir);
+    const fs::path out_file = work_dir / "bench_stdout.txt", err_file = work_dir / "bench_stderr.txt";
+    for (const std::string shading : {"flat", "gouraud", "phong"}) {
+        CAPTURE(shading);
+        const std::string cmd = std::string("\"") + SCANRAST_TOOL + "\" bench --scene sphere --frames 1 --shading " +
+                                shading + " >\"" + out_file.string() + "\" 2>\"" + err_file.string() + "\"";
+        const int status = std::system(cmd.c_str());
+        REQUIRE(WIFEXITED(status));
+        CHECK(WEXITSTATUS(status) == 0);
+        std::stringstream out, err;
+        out << std::ifstream(out_file).rdbuf();
+        err << std::ifstream(err_file).rdbuf();
+        CHECK(line_count(out.str()) == 1);
+        CHECK(out.str().rfind("scene=sphere w=1024 h=1024 tris=16384 median_ms=", 0) == 0);
+        CHECK(out.str().find(" threads=1\n") != std::string::npos);
+        CHECK(err.str().find(" shading=" + shading + " ") != std::string::npos);
+    }
+    check_bad("bench --scene sphere --frames 1 --shading toon", "--shading must be flat, gouraud or phong, not 'toon'");
+}

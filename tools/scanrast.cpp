@@ -3,6 +3,7 @@
 //   scanrast raw IN.txt OUT.png [--depth OUT.f32] [--format xyzwrgb|xyzwrgba] [--blend none|alpha|add]
 //                [--depth-test on|off] [--depth-write on|off] [--clear R,G,B,A] [--path reference|fast] [--threads N]
 //   scanrast bench [--scene NAME]... [--frames N] [--threads N] [--path reference|fast] [--lighting phong|opengl]
+//                  [--shading flat|gouraud|phong]
 // Bad arguments or files: one line on stderr naming the problem, exit code 2.
 
 #include <algorithm>
@@ -49,6 +50,13 @@ scanrast::LightingModel parse_lighting(const std::string& s) {
     if (s == "phong") return scanrast::LightingModel::phong;
     if (s == "opengl") return scanrast::LightingModel::opengl;
     throw scanrast::error("--lighting must be phong or opengl, not '" + s + "'");
+}
+
+scanrast::Shading parse_shading(const std::string& s) {
+    if (s == "flat") return scanrast::Shading::flat;
+    if (s == "gouraud") return scanrast::Shading::gouraud;
+    if (s == "phong") return scanrast::Shading::phong;
+    throw scanrast::error("--shading must be flat, gouraud or phong, not '" + s + "'");
 }
 
 scanrast::Path parse_path(const std::string& s) {
@@ -109,17 +117,22 @@ double median(std::vector<double> v) {
 // warm-up frames, then `frames` timed whole frames (clear to the pixels in
 // memory), one line per scene in the same format.
 void run_bench(const std::vector<std::string>& names, int frames, int threads, scanrast::Path path,
-               scanrast::LightingModel model) {
+               scanrast::LightingModel model, scanrast::Shading shading) {
     scanrast::Renderer renderer(threads);
     scanrast::Options options;
     options.path = path;
+    options.shading = shading;
     options.threads = renderer.threads();
     // Which of the fast path's compiled variants runs (stdout keeps the reference program's lines).
     std::string runnable;
     for (const int w : scanrast::available_simd_widths()) runnable += (runnable.empty() ? "" : " ") + std::to_string(w);
+    const char* shading_name = shading == scanrast::Shading::flat      ? "flat"
+                               : shading == scanrast::Shading::gouraud ? "gouraud"
+                                                                       : "phong";
     std::fprintf(stderr,
-                 "scanrast bench: simd=%s width=%d (this CPU and build run widths %s; SCANRAST_SIMD_WIDTH chooses)\n",
-                 renderer.simd_name(), renderer.simd_width(), runnable.c_str());
+                 "scanrast bench: simd=%s width=%d shading=%s (this CPU and build run widths %s; "
+                 "SCANRAST_SIMD_WIDTH chooses)\n",
+                 renderer.simd_name(), renderer.simd_width(), shading_name, runnable.c_str());
     for (const std::string& name : names) {
         const scanrast::Scene s = scanrast::make_scene(name);
         scanrast::Framebuffer fb(s.width, s.height);
@@ -200,6 +213,8 @@ int main(int argc, char** argv) {
     bench->add_option("--threads", threads, "threads, 0 = every hardware thread (default 1)");
     bench->add_option("--path", path, "reference | fast (default fast)");
     bench->add_option("--lighting", lighting, "phong | opengl (default opengl)");
+    std::string shading = "gouraud";
+    bench->add_option("--shading", shading, "flat | gouraud | phong (per pixel; default gouraud)");
 
     try {
         app.parse(argc, argv);
@@ -247,7 +262,8 @@ int main(int argc, char** argv) {
             std::vector<std::string> names = bench_scenes;
             if (names.empty()) names.assign(scanrast::scene_names.begin(), scanrast::scene_names.end());
             for (const std::string& n : names) scanrast::make_scene(n);  // unknown names fail before any timing
-            run_bench(names, frames, threads, parse_path(path), parse_lighting(lighting));
+            const scanrast::Shading sh = parse_shading(shading);
+            run_bench(names, frames, threads, parse_path(path), parse_lighting(lighting), sh);
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s\n", e.what());
