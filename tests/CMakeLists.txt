@@ -95,8 +95,8 @@ file(GLOB SCANRAST_CORE_HEADERS CONFIGURE_DEPENDS
 file(GLOB SCANRAST_IO_HEADERS CONFIGURE_DEPENDS
   RELATIVE "${_scanrast_include_dir}"
   "${_scanrast_include_dir}/scanrast/io/*.hpp")
-# foreach_pass.hpp is a header to include with SCANRAST_PASS_INCLUDE defined.
-list(FILTER SCANRAST_CORE_HEADERS EXCLUDE REGEX "foreach_pass\\.hpp$")
+# foreach_pass.hpp and program_passes.hpp are headers to include with their macros defined.
+list(FILTER SCANRAST_CORE_HEADERS EXCLUDE REGEX "(foreach_pass|program_passes)\\.hpp$")
 list(SORT SCANRAST_CORE_HEADERS)
 list(SORT SCANRAST_IO_HEADERS)
 

@@ -265,6 +265,9 @@ inline void clip_intersection(const ClipPlane& plane, int plane_index, const Cli
             o.eye_position =
                 u.eye_position + c1 * (v.eye_position - u.eye_position) + c2 * (w.eye_position - u.eye_position);
             o.eye_normal = u.eye_normal + c1 * (v.eye_normal - u.eye_normal) + c2 * (w.eye_normal - u.eye_normal);
+            for (std::size_t j = 0; j < o.varyings.size(); ++j)
+                o.varyings[j] =
+                    u.varyings[j] + c1 * (v.varyings[j] - u.varyings[j]) + c2 * (w.varyings[j] - u.varyings[j]);
         }
     }
     // Every point of the polygon has w >= min_clip_w once that plane has

@@ -15,14 +15,26 @@
 #include <glm/glm.hpp>
 
 #include "error.hpp"
+#include "program.hpp"
 
 namespace scanrast {
+
+// A user attribute: `size` floats (1 to 4) per vertex, vertex i's at
+// values[size i ...].
+struct VertexAttribute {
+    int size = 4;
+    std::vector<float> values;
+};
 
 struct Mesh {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;      // one per position (may be empty when drawn unlit)
     std::vector<glm::vec3> colours;      // optional: one per position, used when lighting is off
     std::vector<std::uint32_t> indices;  // a triangle list
+    // Read by user programs (program.hpp), each optional (empty), else one per position:
+    std::vector<float> alphas;                // colour alpha (1 where empty)
+    std::vector<glm::vec2> texcoords;         // texture coordinates
+    std::vector<VertexAttribute> attributes;  // up to max_attributes of 1-4 floats
 
     std::size_t vertex_count() const noexcept { return positions.size(); }
     std::size_t triangle_count() const noexcept { return indices.size() / 3; }
@@ -59,9 +71,25 @@ inline void validate_structure(const Mesh& mesh, bool need_normals = true) {
     if ((need_normals || !mesh.normals.empty()) && mesh.normals.size() != n)
         throw error("mesh has " + std::to_string(mesh.normals.size()) + " normals for " + std::to_string(n) +
                     " positions");
-    if (!mesh.colours.empty() && mesh.colours.size() != n)
-        throw error("mesh has " + std::to_string(mesh.colours.size()) + " colours for " + std::to_string(n) +
-                    " positions");
+    const auto check_count = [n](std::size_t count, const char* what) {
+        if (count != 0 && count != n)
+            throw error("mesh has " + std::to_string(count) + " " + what + " for " + std::to_string(n) + " positions");
+    };
+    check_count(mesh.colours.size(), "colours");
+    check_count(mesh.alphas.size(), "alphas");
+    check_count(mesh.texcoords.size(), "texture coordinates");
+    if (mesh.attributes.size() > std::size_t(max_attributes))
+        throw error("mesh has " + std::to_string(mesh.attributes.size()) + " attributes, more than " +
+                    std::to_string(max_attributes));
+    for (std::size_t k = 0; k < mesh.attributes.size(); ++k) {
+        const VertexAttribute& a = mesh.attributes[k];
+        if (a.size < 1 || a.size > 4)
+            throw error("mesh attribute " + std::to_string(k) + " has size " + std::to_string(a.size) +
+                        " (1 to 4 floats per vertex)");
+        if (a.values.size() != std::size_t(a.size) * n)
+            throw error("mesh attribute " + std::to_string(k) + " has " + std::to_string(a.values.size()) +
+                        " values for " + std::to_string(n) + " positions of " + std::to_string(a.size));
+    }
 }
 
 // Throws scanrast::error, naming what is wrong and where, for a mesh that

@@ -145,5 +145,33 @@ inline Stats draw(const FramebufferView& fb, const Mesh& mesh, const Pipeline& p
     return detail::draw_reference(fb, mesh, p);
 }
 
+// Draws `mesh` with a user program (program.hpp) given its uniforms, into
+// any framebuffer or view, on the path Options::path picks: the reference
+// one vertex and one pixel at a time, or the fast path in the SIMD pass
+// scanrast::simd_width() names, on Options::threads threads, with the same
+// coverage. Options::blend, colour_mask, depth test and write, cull,
+// front_face, interpolation and viewport apply; Options::shading does not
+// (the program decides). Throws scanrast::error for a bad mesh, view or
+// option, before any pixel changes. `uniforms` is the program's Uniforms
+// type, compiled by <scanrast/program_passes.hpp> in this translation unit.
+template <class Uniforms>
+Stats draw(const FramebufferView& fb, const Mesh& mesh, const Uniforms& uniforms, const Options& o) {
+    using Table = detail::ProgramTable<Uniforms>;  // incomplete: the program is not compiled here
+    validate(fb);
+    if (o.path == Path::reference) {
+        if (o.threads < 0) fast::thread_count(o.threads);  // the same error on both paths
+        return detail::draw_program_reference(fb, mesh, &uniforms, Table::reference(), o);
+    }
+    Renderer& r = fast::thread_renderer(o.threads);
+    const detail::ProgramKernels* k = Table::for_width(r.simd_width());
+    if (k == nullptr) throw error("this program is not compiled for SIMD width " + std::to_string(r.simd_width()));
+    r.draw_program(mesh, &uniforms, *k, o);
+    return r.flush(fb);
+}
+template <class Colour, class Uniforms>
+Stats draw(BasicFramebuffer<Colour>& fb, const Mesh& mesh, const Uniforms& uniforms, const Options& o) {
+    return draw(fb.view(), mesh, uniforms, o);
+}
+
 }  // namespace scanrast
 #endif  // SCANRAST_CXX20

@@ -152,14 +152,20 @@ bool shade_fragment(const TriangleSetup& t, const RasterState& state, Shader&& s
     ++counts.fragments;
     const bool test = state.depth_test && stored != nullptr;
     if (test && !depth_passes(state.depth_func, f.depth, *stored)) return false;
+    f.weights = attribute_weights(t, l, state.interpolation);
+    if constexpr (requires { shade.program_fragment(t, f, l, colour); }) {
+        // A user program (program.hpp): it may discard the fragment, and a
+        // discarded fragment writes no depth either.
+        if (!shade.program_fragment(t, f, l, colour)) return false;
+    } else {
+        f.colour = state.shading == Shading::flat ? v[0].colour
+                                                  : interpolate(f.weights, v[0].colour, v[1].colour, v[2].colour);
+        f.eye_position = interpolate(f.weights, v[0].eye_position, v[1].eye_position, v[2].eye_position);
+        f.eye_normal = interpolate(f.weights, v[0].eye_normal, v[1].eye_normal, v[2].eye_normal);
+        colour = shade(f);
+    }
     ++counts.passed;
     if (test && state.depth_write) *stored = f.depth;
-    f.weights = attribute_weights(t, l, state.interpolation);
-    f.colour =
-        state.shading == Shading::flat ? v[0].colour : interpolate(f.weights, v[0].colour, v[1].colour, v[2].colour);
-    f.eye_position = interpolate(f.weights, v[0].eye_position, v[1].eye_position, v[2].eye_position);
-    f.eye_normal = interpolate(f.weights, v[0].eye_normal, v[1].eye_normal, v[2].eye_normal);
-    colour = shade(f);
     return true;
 }
 }  // namespace detail

@@ -122,6 +122,85 @@ Stats draw_assembled(const FramebufferView& fb, const TriangleContext& ctx, std:
     return stats;
 }
 
+// A user program's fragment function as the reference runs it, one pixel
+// at a time: the varyings interpolated in double as their qualifiers say
+// (smooth with the perspective-correct weights, noperspective with the
+// barycentrics, flat the provoking vertex's, which draw_program_reference
+// copied to all three), and the exact derivatives of their planes.
+struct ProgramShader {
+    const ProgramKernels* kernels;
+    const void* uniforms;
+    bool perspective = true;
+    std::uint32_t primitive = 0;  // the triangle being drawn
+
+    bool program_fragment(const TriangleSetup& t, const Fragment& f, const std::array<double, 3>& l,
+                          glm::vec4& colour) const {
+        ReferenceFragment in;
+        const auto& v = t.vertices;
+        const double area = double(t.area);
+        double lx[3], ly[3], q[3];
+        for (std::size_t i = 0; i < 3; ++i) {
+            lx[i] = double(t.edges[i].a) / area, ly[i] = double(t.edges[i].b) / area;
+            q[i] = perspective ? double(t.inv_w[i]) : 1.0;
+        }
+        const double qsum = l[0] * q[0] + l[1] * q[1] + l[2] * q[2];
+        in.q_dx = perspective ? float(lx[0] * q[0] + lx[1] * q[1] + lx[2] * q[2]) : 0.0f;
+        in.q_dy = perspective ? float(ly[0] * q[0] + ly[1] * q[1] + ly[2] * q[2]) : 0.0f;
+        in.inv_q = perspective ? float(1.0 / qsum) : 1.0f;
+        for (int k = 0; k < kernels->varying_count; ++k) {
+            const std::size_t j = std::size_t(k);
+            const double a[3] = {v[0].varyings[j], v[1].varyings[j], v[2].varyings[j]};
+            switch (kernels->qualifiers[j]) {
+                case Qualifier::flat:
+                    in.varying[j] = v[0].varyings[j];
+                    in.plane_dx[j] = in.plane_dy[j] = 0.0f;
+                    break;
+                case Qualifier::noperspective:
+                    in.varying[j] = float(l[0] * a[0] + l[1] * a[1] + l[2] * a[2]);
+                    in.plane_dx[j] = float(lx[0] * a[0] + lx[1] * a[1] + lx[2] * a[2]);
+                    in.plane_dy[j] = float(ly[0] * a[0] + ly[1] * a[1] + ly[2] * a[2]);
+                    break;
+                case Qualifier::smooth:  // the plane of a q (q = 1/w, or 1 screen-linear), over q's plane
+                    in.varying[j] = float(f.weights[0] * a[0] + f.weights[1] * a[1] + f.weights[2] * a[2]);
+                    in.plane_dx[j] = float(lx[0] * q[0] * a[0] + lx[1] * q[1] * a[1] + lx[2] * q[2] * a[2]);
+                    in.plane_dy[j] = float(ly[0] * q[0] * a[0] + ly[1] * q[1] * a[1] + ly[2] * q[2] * a[2]);
+                    break;
+            }
+        }
+        in.x = float(f.x) + 0.5f, in.y = float(f.y) + 0.5f, in.z = f.depth;
+        in.front_facing = t.front_facing;
+        in.primitive = primitive;
+        float c[4];
+        const bool keep = kernels->reference_fragment(uniforms, in, c);
+        colour = {c[0], c[1], c[2], c[3]};
+        return keep;
+    }
+    glm::vec4 operator()(const Fragment&) const noexcept { return glm::vec4(0.0f); }  // not used
+};
+
+// A mesh through the reference pipeline with a user program: its vertex
+// function per vertex, then assembly, cull & clip, setup and raster as for
+// the built-in lighting, its fragment function per pixel.
+inline Stats draw_program_reference(const FramebufferView& fb, const Mesh& mesh, const void* uniforms,
+                                    const ProgramKernels& k, const Options& o) {
+    validate(mesh, false);
+    const TriangleContext ctx = triangle_context(o, fb.width(), fb.height());
+    std::vector<ClipVertex> vertices(mesh.vertex_count());
+    for (std::size_t i = 0; i < vertices.size(); ++i) k.reference_vertex(uniforms, mesh, i, vertices[i]);
+    ProgramShader shade{&k, uniforms, o.interpolation == Interpolation::perspective};
+    Stats stats;
+    const auto& idx = mesh.indices;
+    for (std::size_t i = 0; i + 2 < idx.size(); i += 3) {
+        ClipVertex a = vertices[idx[i]], b = vertices[idx[i + 1]], c = vertices[idx[i + 2]];
+        for (int q = 0; q < k.varying_count; ++q)  // the provoking vertex: the last, as for flat colour
+            if (k.qualifiers[q] == Qualifier::flat)
+                a.varyings[std::size_t(q)] = b.varyings[std::size_t(q)] = c.varyings[std::size_t(q)];
+        shade.primitive = std::uint32_t(i / 3);
+        draw_triangle(fb, ctx, a, b, c, shade, stats);
+    }
+    return stats;
+}
+
 // A lit mesh through the whole reference pipeline.
 inline Stats draw_reference(const FramebufferView& fb, const Mesh& mesh, const Pipeline& p) {
     validate(mesh, p.lighting);

@@ -15,6 +15,7 @@
 #include "material.hpp"
 #include "mesh.hpp"
 #include "pipeline.hpp"
+#include "program.hpp"
 #include "raster.hpp"
 #include "reference.hpp"
 #include "scenes.hpp"

@@ -6,6 +6,7 @@
 #if SCANRAST_CXX20
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <span>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "lighting.hpp"
 #include "material.hpp"
 #include "mesh.hpp"
+#include "program.hpp"
 
 namespace scanrast {
 
@@ -26,12 +28,17 @@ struct ClipVertex {
     glm::vec4 colour{1.0f};                      // lit (or given) RGBA
     glm::vec3 eye_position{0.0f};                // for per-fragment lighting
     glm::vec3 eye_normal{0.0f};
+    std::array<float, max_varyings> varyings{};  // a user program's (program.hpp)
 };
 
 // The point a fraction t of the way from a to b, every attribute alike.
 inline ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t) noexcept {
-    return {a.position + t * (b.position - a.position), a.colour + t * (b.colour - a.colour),
-            a.eye_position + t * (b.eye_position - a.eye_position), a.eye_normal + t * (b.eye_normal - a.eye_normal)};
+    ClipVertex c{a.position + t * (b.position - a.position), a.colour + t * (b.colour - a.colour),
+                 a.eye_position + t * (b.eye_position - a.eye_position),
+                 a.eye_normal + t * (b.eye_normal - a.eye_normal)};
+    for (std::size_t k = 0; k < c.varyings.size(); ++k)
+        c.varyings[k] = a.varyings[k] + t * (b.varyings[k] - a.varyings[k]);
+    return c;
 }
 
 struct Transform {

@@ -18,6 +18,7 @@
 #include "../detail/config.hpp"
 #if SCANRAST_CXX20
 #include "../mesh.hpp"
+#include "../program.hpp"
 #include "../setup.hpp"
 #include "../state.hpp"
 #include "raster.hpp"
@@ -64,6 +65,11 @@ struct FastDraw {
     FrontFace front_face = FrontFace::ccw;
     VertexArrays vertices;
     LitChunks lit;  // a large draw's vertex chunks
+    // A user program (program.hpp): its entry points in the Renderer's
+    // pass, the uniforms it was given, its flat varyings as bits.
+    const detail::ProgramKernels* program = nullptr;
+    const void* program_uniforms = nullptr;
+    std::uint32_t program_flat = 0;
 
     std::size_t triangle_count() const noexcept { return index_count / 3; }
 };
@@ -74,12 +80,16 @@ struct FastDraw {
 // colour from.
 struct TriRecord {
     std::uint32_t v[3];
-    std::uint32_t flags;  // kind | provoking slot << 2 | record_tiny, record_wide, record_tall (8 bits)
+    std::uint32_t flags;  // kind | provoking slot << 2 | record_tiny, record_wide, record_tall (8 bits) | record_cw
+    std::uint32_t primitive = 0;  // the triangle's index in the draw (records only)
 };
 inline constexpr std::uint32_t record_mesh = 0, record_pool = 1, record_folded = 2;
 // A mesh triangle whose box is at most 8 x 8 pixels (the group rasterizer
 // takes it), wider than 4, taller than 4 (it takes 2 or 4 lanes).
 inline constexpr std::uint32_t record_tiny = 1u << 4, record_wide = 1u << 5, record_tall = 1u << 6;
+// A record (not a bin entry's flags) of a triangle that was clockwise as
+// submitted, for programs' front facing.
+inline constexpr std::uint32_t record_cw = 1u << 8;
 
 // A band's bin holds one 32-bit entry per triangle, at << 8 | flags (a
 // TriRecord's). A mesh triangle needs no record: `at` is its place in the
@@ -131,6 +141,7 @@ struct TriChunk {
 
 inline void push_vertex(VertexArrays& a, std::int64_t x, std::int64_t y, float z, float inv_w, const ClipVertex& c,
                         bool per_pixel) {
+    for (int k = 0; k < a.varying_count; ++k) a.varyings.push_back(c.varyings[std::size_t(k)]);
     a.v.push_back({std::int32_t(x),
                    std::int32_t(y),
                    z,
@@ -150,7 +161,8 @@ inline void add_entry(TriChunk& c, std::uint32_t entry, const PixelRect& box, in
 }
 
 inline void add_record(TriChunk& c, const TriRecord& rec, const PixelRect& box, int bands) {
-    add_entry(c, std::uint32_t(c.records.size()) << 8 | rec.flags, box, bands);
+    add_entry(c, std::uint32_t(c.records.size()) << 8 | (rec.flags & 0xffu), box,
+              bands);  // record_cw stays in the record
     c.records.push_back(rec);
 }
 
@@ -184,7 +196,8 @@ inline void bin_mesh_triangle(TriChunk& c, const PixelRect& scissor, const Pixel
 
 // Facing, zero area and binning of one triangle of the chunk's pool, as setup_triangle decides them.
 inline SetupStatus bin_triangle(TriChunk& c, const PixelRect& scissor, const VertexArrays& src, std::uint32_t i0,
-                                std::uint32_t i1, std::uint32_t i2, std::uint32_t provoking, int bands) {
+                                std::uint32_t i1, std::uint32_t i2, std::uint32_t provoking, int bands,
+                                std::uint32_t primitive) {
     const PackedVertex &v0 = src.v[i0], &v1 = src.v[i1], &v2 = src.v[i2];
     const std::int64_t area = signed_area2<std::int64_t>(v0.x, v0.y, v1.x, v1.y, v2.x, v2.y);
     if (area == 0) return SetupStatus::degenerate;
@@ -194,20 +207,26 @@ inline SetupStatus bin_triangle(TriChunk& c, const PixelRect& scissor, const Ver
     if (box.empty()) return SetupStatus::visible;
     const std::uint32_t v[3] = {i0, ccw ? i1 : i2, ccw ? i2 : i1};
     const std::uint32_t slot = provoking == v[0] ? 0u : provoking == v[1] ? 1u : 2u;
-    add_record(c, {{v[0], v[1], v[2]}, record_pool | slot << 2}, box, bands);
+    add_record(c, {{v[0], v[1], v[2]}, record_pool | slot << 2 | (ccw ? 0u : record_cw), primitive}, box, bands);
     return SetupStatus::visible;
 }
 
 // A triangle that crosses a clip plane: the reference clipper, its polygon
 // projected and snapped as setup does, the fan binned from the chunk's pool.
-inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[3], std::uint32_t crossing, int bands) {
+inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[3], std::uint32_t crossing, int bands,
+                         std::uint32_t primitive) {
     const FastDraw& d = *c.draw;
     const VertexArrays& va = d.vertices;
     ClipVertex v[3];
     for (int k = 0; k < 3; ++k) {
         const std::uint32_t j = i[k];
         // The position the vertex stage snapped, bit for bit.
-        v[k].position = d.mesh ? transform_point(d.uniforms.mvp, d.mesh->positions[j]) : d.clip[j].position;
+        v[k].position = d.program ? va.clip[j]
+                        : d.mesh  ? transform_point(d.uniforms.mvp, d.mesh->positions[j])
+                                  : d.clip[j].position;
+        const int nv = va.varying_count;
+        for (int q = 0; q < nv; ++q)
+            v[k].varyings[std::size_t(q)] = va.varyings[std::size_t(j) * std::size_t(nv) + std::size_t(q)];
         float rgb[3];
         colour_of(va.v[j], rgb);
         v[k].colour = {rgb[0], rgb[1], rgb[2], 1.0f};
@@ -218,6 +237,9 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
         }
     }
     if (d.raster.shading == Shading::flat) v[0].colour = v[1].colour = v[2].colour;
+    for (int q = 0; q < va.varying_count; ++q)  // flat varyings: the provoking vertex's, as flat colour
+        if (d.program_flat & (1u << q))
+            v[0].varyings[std::size_t(q)] = v[1].varyings[std::size_t(q)] = v[2].varyings[std::size_t(q)];
     const ClipPolygon poly = clip_triangle(d.uniforms.volume, v[0], v[1], v[2], crossing);
     if (poly.count < 3) {
         ++c.stats.outside;
@@ -237,7 +259,10 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
         const SetupStatus s =
             setup_folded(sp.in.data(), sp.x, sp.y, poly.count, fan, vp, scissor, d.cull, d.front_face, f);
         if (s == SetupStatus::visible && !f.bounds.empty()) {
-            add_record(c, {{std::uint32_t(c.folds.size()), 0, 0}, record_folded}, f.bounds, bands);
+            add_record(
+                c,
+                {{std::uint32_t(c.folds.size()), 0, 0}, record_folded | (fan.winding > 0 ? 0u : record_cw), primitive},
+                f.bounds, bands);
             c.folds.push_back(f);
         }
         count_setup(c.stats, s);
@@ -245,7 +270,8 @@ inline void clip_and_bin(TriChunk& c, const PixelRect& scissor, std::uint32_t i[
     }
     const auto bin_piece = [&](int i0, int i1, int i2) {
         const std::uint32_t apex = base + std::uint32_t(i0);  // also the provoking vertex
-        return bin_triangle(c, scissor, c.pool, apex, base + std::uint32_t(i1), base + std::uint32_t(i2), apex, bands);
+        return bin_triangle(c, scissor, c.pool, apex, base + std::uint32_t(i1), base + std::uint32_t(i2), apex, bands,
+                            primitive);
     };
     count_setup(c.stats, draw_fan(fan, poly.count, bin_piece));
 }

@@ -24,6 +24,7 @@
 #include "raster.hpp"
 #include "targets.hpp"
 #include "vertex.hpp"
+#include "../program.hpp"
 
 namespace scanrast::fast {
 

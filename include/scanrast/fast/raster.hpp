@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
 
@@ -25,11 +26,20 @@ struct FastTriangle {
     float eye[6][3];  // per-pixel shading: eye-space position and normal, per vertex
 };
 
+// The built-in rasterizers draw RGBA8 pixels with rows of `width` pixels
+// (colour, depth); user programs any format and stride (the rest).
 struct BandTarget {
     std::uint32_t* colour;  // RGBA8 pixels, rows top first
     float* depth;
     int width, height;
-    PixelRect clip;  // scissor within this band's rows
+    PixelRect clip;               // scissor within this band's rows
+    std::byte* pixels = nullptr;  // the colour rows: memory row r at pixels + r pitch
+    std::ptrdiff_t pitch = 0;
+    PixelFormat format = PixelFormat::rgba8;
+    bool colour_aligned = true;         // every pixel 4-byte aligned (8-bit formats: moved in lanes)
+    std::byte* depth_pixels = nullptr;  // null: no depth buffer
+    std::ptrdiff_t depth_pitch = 0;
+    bool depth_aligned = true;
 };
 
 // Largest vertex extent (in 1/256 pixel) for the int32 bounding-box path.

@@ -40,6 +40,7 @@
 #include "../state.hpp"
 #include "bin.hpp"
 #include "dispatch.hpp"
+#include "../program.hpp"
 #include "threads.hpp"
 
 namespace scanrast {
@@ -90,7 +91,7 @@ public:
     // order they were queued (each band runs the queue in order).
     void clear(glm::vec4 colour, float depth = 1.0f) {
         Rgba8 px = to_rgba8(colour);
-        Op op{true, 0, 0, depth};
+        Op op{true, 0, 0, depth, colour};
         std::memcpy(&op.colour, &px, 4);
         if (!ops_.empty() && ops_.back().clear)
             ops_.back() = op;  // it overwrites every pixel the one before wrote
@@ -107,6 +108,7 @@ public:
         fast::FastDraw& d = next_draw();
         d.mesh = &mesh;
         d.clip = nullptr;
+        d.program = nullptr;
         d.indices = mesh.indices.data();
         d.index_count = mesh.indices.size();
         d.vertex_count = mesh.positions.size();
@@ -126,8 +128,47 @@ public:
     // A temporary mesh would be gone before flush() reads it.
     void draw(Mesh&&, const Pipeline&) = delete;
 
+    // Queues a draw of `mesh` with a user program (program.hpp), given its
+    // uniforms; both must stay alive until flush(). Blending and colour
+    // masks as Options says; any framebuffer format.
+    template <class Uniforms> void draw(const Mesh& mesh, const Uniforms& uniforms, const Options& o) {
+        const detail::ProgramKernels* k = detail::ProgramTable<Uniforms>::for_width(simd_width());
+        if (k == nullptr) throw error("this program is not compiled for SIMD width " + std::to_string(simd_width()));
+        draw_program(mesh, &uniforms, *k, o);
+    }
+    template <class Uniforms> void draw(Mesh&&, const Uniforms&, const Options&) = delete;
+
+    // The same with a program's table of this Renderer's width.
+    void draw_program(const Mesh& mesh, const void* uniforms, const detail::ProgramKernels& k, const Options& o) {
+        validate_structure(mesh, false);
+        check_options(o, true);
+        if (k.width != simd_width())
+            throw error("program compiled for SIMD width " + std::to_string(k.width) +
+                        " drawn by a Renderer of width " + std::to_string(simd_width()));
+        fast::FastDraw& d = next_draw();
+        d.mesh = &mesh;
+        d.clip = nullptr;
+        d.indices = mesh.indices.data();
+        d.index_count = mesh.indices.size();
+        d.vertex_count = mesh.positions.size();
+        d.uniforms.lighting = false;
+        d.uniforms.per_pixel = false;
+        d.uniforms.lights.clear();
+        d.uniforms.lights_prepared.clear();
+        d.program = &k;
+        d.program_uniforms = uniforms;
+        d.program_flat = 0;
+        for (int i = 0; i < k.varying_count; ++i)
+            if (k.qualifiers[i] == Qualifier::flat) d.program_flat |= 1u << i;
+        queue_draw(d, o);
+    }
+
     // Runs the queued clears and draws into fb, in queue order, and empties the queue.
-    Stats flush(Framebuffer& fb) {
+    Stats flush(Framebuffer& fb) { return flush(fb.view()); }
+    // The same into a view (validated first): any format and row stride,
+    // with or without depth. The built-in lighting draws RGBA8 views whose
+    // rows have no gap only (as Framebuffer's); scanrast::error otherwise.
+    Stats flush(const FramebufferView& fb) {
         struct Drop {  // the queue is emptied however flush() ends, an error included
             Renderer& r;
             ~Drop() {
@@ -135,8 +176,19 @@ public:
                 r.ops_.clear();
             }
         } drop{*this};
+        validate(fb);
         const int width = fb.width(), height = fb.height();
         const int bands = (height + fast::band_rows - 1) / fast::band_rows;
+        const std::ptrdiff_t tight = std::ptrdiff_t(width) * 4;
+        const bool owned_like = fb.colour.format == PixelFormat::rgba8 && fb.colour.stride_bytes == tight &&
+                                fb.has_depth() && fb.depth.stride_bytes == tight &&
+                                reinterpret_cast<std::uintptr_t>(fb.colour.data) % 4 == 0 &&
+                                reinterpret_cast<std::uintptr_t>(fb.depth.data) % 4 == 0;
+        for (std::size_t i = 0; i < draws_used_; ++i)
+            if (!draws_[i]->program && !owned_like)
+                throw error("Path::fast draws the built-in lighting into RGBA8 framebuffers with depth and rows of " +
+                            std::string("no gap only (this target: ") + format_name(fb.colour.format) +
+                            "); draw it with a program or on Path::reference");
         // Viewports depend on the framebuffer: check them all before any work.
         for (std::size_t i = 0; i < draws_used_; ++i) {
             fast::FastDraw& d = *draws_[i];
@@ -144,7 +196,8 @@ public:
             validate(v);
             d.uniforms.viewport = v;
             d.uniforms.volume = clip_volume(v.x, v.y, v.width, v.height);
-            d.vertices.resize(fast::padded(d.vertex_count), d.uniforms.per_pixel);
+            d.vertices.resize(fast::padded(d.vertex_count), d.uniforms.per_pixel,
+                              d.program ? d.program->varying_count : -1);
         }
         // The triangle chunks (binning tasks) of every draw.
         std::size_t nchunks = 0;
@@ -165,8 +218,8 @@ public:
                 ch.records.clear();
                 ch.bins.resize(std::size_t(bands));
                 for (auto& bin : ch.bins) bin.clear();
-                ch.pool.v.clear();
-                ch.pool.eye.clear();
+                ch.pool.clear();
+                ch.pool.varying_count = draws_[i]->vertices.varying_count;
                 ch.folds.clear();
                 ch.stats = {};
                 ch.bad_index = SIZE_MAX;
@@ -217,8 +270,21 @@ public:
         const auto t1 = std::chrono::steady_clock::now();
         // 2. Bands: each runs the queue in order, clears and its bins of each draw's chunks.
         std::vector<fast::ShadeCounts> band_counts(static_cast<std::size_t>(bands));
-        std::uint32_t* colour = reinterpret_cast<std::uint32_t*>(fb.colour_pixels().data());
-        float* depth = fb.depth_values().data();
+        auto* colour = static_cast<std::byte*>(fb.colour.data);
+        auto* depth = static_cast<std::byte*>(fb.depth.data);
+        const fast::BandTarget whole{
+            owned_like ? reinterpret_cast<std::uint32_t*>(colour) : nullptr,
+            owned_like ? reinterpret_cast<float*>(depth) : nullptr,
+            width,
+            height,
+            {0, 0, width, height},
+            colour,
+            fb.colour.stride_bytes,
+            fb.colour.format,
+            reinterpret_cast<std::uintptr_t>(colour) % 4 == 0 && fb.colour.stride_bytes % 4 == 0,
+            fb.has_depth() ? depth : nullptr,
+            fb.depth.stride_bytes,
+            reinterpret_cast<std::uintptr_t>(depth) % 4 == 0 && fb.depth.stride_bytes % 4 == 0};
         pool_.parallel_for(std::size_t(bands), [&](std::size_t b) {
             // Counted here and stored once: neighbouring bands' counts share a
             // cache line, and threads updating them per triangle would fight over it.
@@ -226,18 +292,17 @@ public:
             const int y0 = int(b) * fast::band_rows, y1 = std::min(height, y0 + fast::band_rows);
             for (const Op& op : ops_) {
                 if (op.clear) {
-                    // Window rows [y0, y1) are memory rows from that of y1 - 1 to that of y0.
-                    const std::size_t from = std::size_t(memory_row(height, y1 - 1)) * std::size_t(width);
-                    const std::size_t to = std::size_t(memory_row(height, y0) + 1) * std::size_t(width);
-                    std::uint32_t depth_bits;
-                    std::memcpy(&depth_bits, &op.depth, 4);
-                    detail::fill_words(colour + from, op.colour, to - from);
-                    detail::fill_words(depth + from, depth_bits, to - from);
+                    clear_rows(fb, owned_like, y0, y1, op);
                     continue;
                 }
                 for (std::size_t c = first_chunk[op.draw]; c < first_chunk[op.draw + 1]; ++c) {
-                    const PixelRect clip = intersect(chunk_scissor_[c], {0, y0, width, y1});
-                    k.draw_band(chunks_[c], b, {colour, depth, width, height, clip}, counts);
+                    fast::BandTarget bt = whole;
+                    bt.clip = intersect(chunk_scissor_[c], {0, y0, width, y1});
+                    const fast::FastDraw& d = *chunks_[c].draw;
+                    if (d.program)
+                        d.program->draw_band(chunks_[c], b, bt, counts);
+                    else
+                        k.draw_band(chunks_[c], b, bt, counts);
                 }
             }
             band_counts[b] = counts;
@@ -264,10 +329,36 @@ private:
         std::size_t draw;
         std::uint32_t colour;
         float depth;
+        glm::vec4 colour_f{0.0f};
     };
 
-    void check_options(const Options& o) const {
-        detail::require_fast_path(o);  // blending and colour masks: state.hpp
+    // Window rows [y0, y1) of fb cleared as `op` says (memory rows from
+    // that of y1 - 1 to that of y0).
+    static void clear_rows(const FramebufferView& fb, bool owned_like, int y0, int y1, const Op& op) {
+        const int width = fb.width(), height = fb.height();
+        const int first = memory_row(height, y1 - 1), last = memory_row(height, y0);
+        if (owned_like) {
+            const std::size_t from = std::size_t(first) * std::size_t(width),
+                              to = std::size_t(last + 1) * std::size_t(width);
+            std::uint32_t depth_bits;
+            std::memcpy(&depth_bits, &op.depth, 4);
+            detail::fill_words(static_cast<std::uint32_t*>(fb.colour.data) + from, op.colour, to - from);
+            detail::fill_words(static_cast<float*>(fb.depth.data) + from, depth_bits, to - from);
+            return;
+        }
+        ColourView rows = fb.colour;
+        rows.data = static_cast<std::byte*>(fb.colour.data) + std::ptrdiff_t(first) * fb.colour.stride_bytes;
+        rows.height = last + 1 - first;
+        rows.clear(op.colour_f);
+        if (!fb.has_depth()) return;
+        DepthView depth_rows = fb.depth;
+        depth_rows.data = static_cast<std::byte*>(fb.depth.data) + std::ptrdiff_t(first) * fb.depth.stride_bytes;
+        depth_rows.height = last + 1 - first;
+        depth_rows.clear(op.depth);
+    }
+
+    void check_options(const Options& o, bool program = false) const {
+        if (!program) detail::require_fast_path(o);  // blending and colour masks: state.hpp
         if (o.path == Path::reference)
             throw error(
                 "Renderer draws on Path::fast only, but Options::path is Path::reference "
@@ -290,7 +381,7 @@ private:
         d.front_face = o.front_face;
         viewports_.resize(draws_used_ + 1);
         viewports_[draws_used_] = o.viewport;
-        ops_.push_back({false, draws_used_, 0, 0.0f});
+        ops_.push_back({false, draws_used_, 0, 0.0f, glm::vec4(0.0f)});
         ++draws_used_;
     }
     // Clip-space input (draw_indexed, draw_triangles): the default shader,
@@ -300,6 +391,7 @@ private:
         check_options(o);
         fast::FastDraw& d = next_draw();
         d.mesh = nullptr;
+        d.program = nullptr;
         d.clip = vertices.data();
         d.vertex_count = vertices.size();
         if (triangle_list) {

@@ -55,12 +55,26 @@ struct EyeVertex {
 
 // The vertex stage's output for one draw, padded to whole batches; `eye`
 // only for per-pixel shading.
+// A user program's draw keeps its varyings (`varying_count` per vertex)
+// and clip positions (for clipping) instead.
 struct VertexArrays {
     detail::aligned_vector<PackedVertex> v;
     detail::aligned_vector<EyeVertex> eye;
-    void resize(std::size_t n, bool per_pixel = false) {
+    std::vector<float> varyings;
+    std::vector<glm::vec4> clip;
+    int varying_count = 0;
+    void resize(std::size_t n, bool per_pixel = false, int program_varyings = -1) {
         v.resize(n);
         eye.resize(per_pixel ? n : 0);
+        varying_count = program_varyings > 0 ? program_varyings : 0;
+        varyings.resize(std::size_t(varying_count) * n);
+        clip.resize(program_varyings >= 0 ? n : 0);
+    }
+    void clear() noexcept {
+        v.clear();
+        eye.clear();
+        varyings.clear();
+        clip.clear();
     }
     std::size_t size() const noexcept { return v.size(); }
 };

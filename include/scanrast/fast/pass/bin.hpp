@@ -109,7 +109,7 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
             const std::uint32_t crossing = any & clip_planes_mask;
             if (crossing != 0) {
                 ++c.stats.clipped;
-                clip_and_bin(c, scissor, i, crossing, bands);
+                clip_and_bin(c, scissor, i, crossing, bands, std::uint32_t(t));
                 return true;
             }
         }

@@ -4,11 +4,13 @@
 // No include guard: compiled once per pass.
 
 #include "lanes.hpp"
+#include "vec.hpp"
 #include "vertex.hpp"
 #include "raster.hpp"
 #include "group.hpp"
 #include "bin.hpp"
 #include "band.hpp"
+#include "program.hpp"
 
 namespace scanrast::fast::SCANRAST_PASS_NS {
 inline constexpr Kernels kernels{simd::width, simd::name, &vertex_stage, &light_indexed, &bin_chunk, &draw_band};

@@ -15,56 +15,6 @@ namespace lanes {
 using simd::F;
 using simd::M;
 
-struct V3 {
-    F x, y, z;
-};
-inline V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline V3 operator*(const V3& a, F s) { return {a.x * s, a.y * s, a.z * s}; }
-inline F dot(const V3& a, const V3& b) { return simd::fmadd(a.x, b.x, simd::fmadd(a.y, b.y, a.z * b.z)); }
-inline V3 splat(glm::vec3 v) { return {F::set1(v.x), F::set1(v.y), F::set1(v.z)}; }
-inline F abs(F a) { return simd::max(a, F::set1(0.0f) - a); }
-// v / |v|, or 0 where v is 0 or not finite, as scanrast::unit_or_zero.
-// Lengths far from 1 (where |v|^2 could over- or underflow) are scaled by
-// the largest component first; the common case is one rsqrt.
-inline V3 unit_or_zero(const V3& v) {
-    const F len2 = dot(v, v);
-    const M ordinary = (len2 > F::set1(1e-30f)) & (len2 < F::set1(1e30f));
-    if (ordinary.all()) return v * simd::rsqrt(len2);
-    const F m = simd::max(abs(v.x), simd::max(abs(v.y), abs(v.z)));
-    const M ok = (m > F::set1(0.0f)) & simd::is_finite(v.x) & simd::is_finite(v.y) & simd::is_finite(v.z);
-    const V3 s = {v.x / simd::select(ok, m, F::set1(1.0f)), v.y / simd::select(ok, m, F::set1(1.0f)),
-                  v.z / simd::select(ok, m, F::set1(1.0f))};  // not v * (1 / m): 1 / m overflows for subnormal m
-    const F inv = simd::select(ok, simd::rsqrt(simd::select(ok, dot(s, s), F::set1(1.0f))), F::set1(0.0f));
-    return s * inv;
-}
-inline V3 transform(const glm::mat4& m, const V3& p) {  // the point m p, w = 1 (float, not exact)
-    return {simd::fmadd(F::set1(m[0][0]), p.x,
-                        simd::fmadd(F::set1(m[1][0]), p.y, simd::fmadd(F::set1(m[2][0]), p.z, F::set1(m[3][0])))),
-            simd::fmadd(F::set1(m[0][1]), p.x,
-                        simd::fmadd(F::set1(m[1][1]), p.y, simd::fmadd(F::set1(m[2][1]), p.z, F::set1(m[3][1])))),
-            simd::fmadd(F::set1(m[0][2]), p.x,
-                        simd::fmadd(F::set1(m[1][2]), p.y, simd::fmadd(F::set1(m[2][2]), p.z, F::set1(m[3][2]))))};
-}
-inline V3 transform(const glm::mat3& m, const V3& n) {
-    return {simd::fmadd(F::set1(m[0][0]), n.x, simd::fmadd(F::set1(m[1][0]), n.y, F::set1(m[2][0]) * n.z)),
-            simd::fmadd(F::set1(m[0][1]), n.x, simd::fmadd(F::set1(m[1][1]), n.y, F::set1(m[2][1]) * n.z)),
-            simd::fmadd(F::set1(m[0][2]), n.x, simd::fmadd(F::set1(m[1][2]), n.y, F::set1(m[2][2]) * n.z))};
-}
-
-// unit_or_zero of K vectors; where all are ordinary, K rsqrts side by side.
-template <std::size_t K> inline void unit_or_zero(V3 (&v)[K]) {
-    F len2[K];
-    bool ordinary = true;
-    SCANRAST_UNROLL
-    for (std::size_t j = 0; j < K; ++j) {
-        len2[j] = dot(v[j], v[j]);
-        ordinary = ordinary && ((len2[j] > F::set1(1e-30f)) & (len2[j] < F::set1(1e30f))).all();
-    }
-    SCANRAST_UNROLL
-    for (std::size_t j = 0; j < K; ++j) v[j] = ordinary ? v[j] * simd::rsqrt(len2[j]) : unit_or_zero(v[j]);
-}
-
 // The lighting equations of lighting.hpp over lanes (see there for each
 // term), for K batches at once: each step is done for every batch before
 // the next, so that K independent dependency chains (a light's is a few
@@ -178,6 +128,65 @@ inline std::uint64_t spread_bits(std::uint32_t bits) noexcept {
     return x;
 }
 
+// Clip positions cx..cw of a batch through the perspective divide (1 / w,
+// window depth), the viewport and snapping (as snap_to_fixed) and outcodes
+// (as outcode), in double lanes where the reference uses double.
+SCANRAST_LANE_INLINE void project_lanes(const float* cx, const float* cy, const float* cz, const float* cw,
+                                        const VertexUniforms& u, float* zs, float* iws, std::int32_t* xs,
+                                        std::int32_t* ys, std::uint32_t* code) {
+    using simd::D;
+    using simd::F;
+    constexpr int N = simd::width, DW = simd::double_width;
+    alignas(64) float ndcx[N], ndcy[N];
+    const Viewport& vp = u.viewport;
+    const double sx = double(vp.width) * double(subpixel_one / 2), sy = double(vp.height) * double(subpixel_one / 2);
+    const double ox = sx + double(vp.x) * double(subpixel_one) - double(subpixel_one / 2);
+    const double oy = sy + double(vp.y) * double(subpixel_one) - double(subpixel_one / 2);
+    const F w = F::load(cw), inv_w = F::set1(1.0f) / w;
+    (F::load(cx) / w).store(ndcx);
+    (F::load(cy) / w).store(ndcy);
+    inv_w.store(iws);
+    simd::clamp01(simd::fmadd(F::load(cz) / w, F::set1(0.5f), F::set1(0.5f))).store(zs);
+    // Snap (as snap_to_fixed) and outcode (as outcode), in double lanes.
+    SCANRAST_UNROLL
+    for (int h = 0; h < N; h += DW) {
+        (D::load_float(ndcx + h) * D::set1(sx) + D::set1(ox)).store_rounded(xs + h);
+        (D::load_float(ndcy + h) * D::set1(sy) + D::set1(oy)).store_rounded(ys + h);
+        const D x = D::load_float(cx + h), y = D::load_float(cy + h), z = D::load_float(cz + h),
+                wd = D::load_float(cw + h);
+        const ClipVolume& cv = u.volume;
+        const std::uint32_t bits[11] = {wd < D::set1(min_clip_w),
+                                        z<-wd, z>
+                                            wd,
+                                        x<D::set1(cv.left) * wd, x> D::set1(cv.right) * wd,
+                                        y<D::set1(cv.bottom) * wd, y> D::set1(cv.top) * wd,
+                                        x<-wd, x>
+                                            wd,
+                                        y<-wd, y>
+                                            wd};
+        std::uint32_t outside = 0;
+        for (const std::uint32_t plane : bits) outside |= plane;
+        if (outside == 0) {  // the common case: every lane inside every plane
+            SCANRAST_UNROLL
+            for (int j = 0; j < DW; ++j) code[h + j] = 0;
+            continue;
+        }
+        // Byte j of spread(bits) is bit j of bits: eight lanes' codes at once.
+        std::uint64_t low = 0, high = 0;
+        for (int plane = 0; plane < 8; ++plane) low |= spread_bits(bits[plane]) << plane;
+        for (int plane = 8; plane < 11; ++plane) high |= spread_bits(bits[plane]) << (plane - 8);
+        SCANRAST_UNROLL
+        for (int j = 0; j < DW; ++j)
+            code[h + j] = std::uint32_t(((low >> (8 * j)) & 0xffu) | (((high >> (8 * j)) & 0xffu) << 8));
+    }
+    if (!(simd::is_finite(F::load(cx)) & simd::is_finite(F::load(cy)) & simd::is_finite(F::load(cz)) &
+          simd::is_finite(w))
+             .all())
+        for (std::size_t i = 0; i < std::size_t(N); ++i)
+            if (!std::isfinite(cx[i]) || !std::isfinite(cy[i]) || !std::isfinite(cz[i]) || !std::isfinite(cw[i]))
+                code[i] = outcode_non_finite | 0x7ffu;
+}
+
 // Vertices [begin, end) (any count) into `out` at the same indices: of
 // `*mesh`, transformed and lit, or (clip_input) of `clip`, whose positions
 // are already in clip space and whose colours are used as they are (u.lighting
@@ -191,12 +200,8 @@ inline std::uint32_t vertex_stage_lanes(const Mesh* mesh, const ClipVertex* clip
     using simd::F;
     constexpr int N = simd::width, DW = simd::double_width;
     alignas(64) float px[N], py[N], pz[N], nx[N], ny[N], nz[N], ur[N], ug[N], ub[N];
-    alignas(64) float ndcx[N], ndcy[N], cx[N], cy[N], cz[N], cw[N];
+    alignas(64) float cx[N], cy[N], cz[N], cw[N];
     const glm::vec3 fallback = u.material.diffuse;
-    const Viewport& vp = u.viewport;
-    const double sx = double(vp.width) * double(subpixel_one / 2), sy = double(vp.height) * double(subpixel_one / 2);
-    const double ox = sx + double(vp.x) * double(subpixel_one) - double(subpixel_one / 2);
-    const double oy = sy + double(vp.y) * double(subpixel_one) - double(subpixel_one / 2);
     // A batch waiting for its colour: lit batches are lit two at a time
     // (illuminate<2>), their records stored after.
     struct Batch {
@@ -297,49 +302,7 @@ inline std::uint32_t vertex_stage_lanes(const Mesh* mesh, const ClipVertex* clip
                 }
             }
         }
-        const F w = F::load(cw), inv_w = F::set1(1.0f) / w;
-        (F::load(cx) / w).store(ndcx);
-        (F::load(cy) / w).store(ndcy);
-        inv_w.store(iws);
-        simd::clamp01(simd::fmadd(F::load(cz) / w, F::set1(0.5f), F::set1(0.5f))).store(zs);
-        // Snap (as snap_to_fixed) and outcode (as outcode), in double lanes.
-        SCANRAST_UNROLL
-        for (int h = 0; h < N; h += DW) {
-            (D::load_float(ndcx + h) * D::set1(sx) + D::set1(ox)).store_rounded(xs + h);
-            (D::load_float(ndcy + h) * D::set1(sy) + D::set1(oy)).store_rounded(ys + h);
-            const D x = D::load_float(cx + h), y = D::load_float(cy + h), z = D::load_float(cz + h),
-                    wd = D::load_float(cw + h);
-            const ClipVolume& cv = u.volume;
-            const std::uint32_t bits[11] = {wd < D::set1(min_clip_w),
-                                            z<-wd, z>
-                                                wd,
-                                            x<D::set1(cv.left) * wd, x> D::set1(cv.right) * wd,
-                                            y<D::set1(cv.bottom) * wd, y> D::set1(cv.top) * wd,
-                                            x<-wd, x>
-                                                wd,
-                                            y<-wd, y>
-                                                wd};
-            std::uint32_t outside = 0;
-            for (const std::uint32_t plane : bits) outside |= plane;
-            if (outside == 0) {  // the common case: every lane inside every plane
-                SCANRAST_UNROLL
-                for (int j = 0; j < DW; ++j) code[h + j] = 0;
-                continue;
-            }
-            // Byte j of spread(bits) is bit j of bits: eight lanes' codes at once.
-            std::uint64_t low = 0, high = 0;
-            for (int plane = 0; plane < 8; ++plane) low |= spread_bits(bits[plane]) << plane;
-            for (int plane = 8; plane < 11; ++plane) high |= spread_bits(bits[plane]) << (plane - 8);
-            SCANRAST_UNROLL
-            for (int j = 0; j < DW; ++j)
-                code[h + j] = std::uint32_t(((low >> (8 * j)) & 0xffu) | (((high >> (8 * j)) & 0xffu) << 8));
-        }
-        if (!(simd::is_finite(F::load(cx)) & simd::is_finite(F::load(cy)) & simd::is_finite(F::load(cz)) &
-              simd::is_finite(w))
-                 .all())
-            for (std::size_t i = 0; i < std::size_t(N); ++i)
-                if (!std::isfinite(cx[i]) || !std::isfinite(cy[i]) || !std::isfinite(cz[i]) || !std::isfinite(cw[i]))
-                    code[i] = outcode_non_finite | 0x7ffu;
+        project_lanes(cx, cy, cz, cw, u, zs, iws, xs, ys, code);
         codes_seen = codes_seen | simd::I::load(reinterpret_cast<const std::int32_t*>(code));
         // Colour.
         if (!clip_input && u.lighting) {
@@ -387,6 +350,7 @@ inline std::uint32_t fast_clip_vertex_stage(const ClipVertex* clip, const Vertex
 
 // The vertex stage of draw d for its vertices [begin, end), into d.vertices.
 inline std::uint32_t vertex_stage(FastDraw& d, std::size_t begin, std::size_t end) {
+    if (d.program) return d.program->vertex_stage(d, begin, end);  // a user program's (fast/pass/program.hpp)
     // By the mesh: clip-space input of no vertices has a null `clip`.
     return d.mesh ? fast_vertex_stage(*d.mesh, d.uniforms, begin, end, d.vertices)
                   : fast_clip_vertex_stage(d.clip, d.uniforms, begin, end, d.vertices);

@@ -1,0 +1,20 @@
+// A test program (no include guard, see varied.hpp) that writes what a
+// fragment sees into an RGBA32F target: the smooth varying u, its exact
+// derivatives, and the primitive index plus 1000 where front facing.
+struct Probe {
+    using Uniforms = ProbeUniforms;
+    static constexpr scanrast::Qualifier varyings[] = {scanrast::Qualifier::smooth};
+    template <class L>
+    static void vertex(const Uniforms& u, const scanrast::VertexIn<L>& in, scanrast::VertexOut<L, 1>& out) {
+        transform_point(u.mvp, in.position, out.position);
+        out.varying[0] = in.texcoord[0];
+    }
+    template <class L>
+    static void fragment(const Uniforms&, const scanrast::FragmentIn<L, 1>& in, scanrast::FragmentOut<L>& out) {
+        using F = typename L::F;
+        out.colour[0] = in.varying[0];
+        out.colour[1] = ddx(in, 0);
+        out.colour[2] = ddy(in, 0);
+        out.colour[3] = F::set1(float(in.primitive) + (in.front_facing ? 1000.0f : 0.0f));
+    }
+};
