@@ -50,6 +50,11 @@ enum class Qualifier : std::uint8_t { smooth, noperspective, flat };
 inline constexpr int max_varyings = 16;   // floats a vertex function may hand on
 inline constexpr int max_attributes = 8;  // user attributes a mesh may carry
 
+namespace detail {
+// Array sizes for n varyings (one where a program has none).
+constexpr std::size_t slots(int n) noexcept { return n > 0 ? std::size_t(n) : 1u; }
+}  // namespace detail
+
 // What the vertex function reads of one vertex per lane: the mesh's arrays
 // (an array the mesh does not have reads as 0, colour as (1, 1, 1, 1),
 // alpha 1 where the mesh has colours but no alphas), and attribute k
@@ -67,7 +72,7 @@ template <class L> struct VertexIn {
 template <class L, int N> struct VertexOut {
     static_assert(N >= 0 && N <= max_varyings, "a program has 0 to 16 varyings");
     typename L::F position[4];
-    typename L::F varying[N > 0 ? N : 1];
+    typename L::F varying[detail::slots(N)];
 };
 
 // What the fragment function reads of the pixels of its lanes: the
@@ -78,16 +83,16 @@ template <class L, int N> struct VertexOut {
 // ddy(in, k) are the exact screen-space derivatives of varying k, from its
 // interpolation planes (not differences of neighbouring pixels).
 template <class L, int N> struct FragmentIn {
-    typename L::F varying[N > 0 ? N : 1];
+    typename L::F varying[detail::slots(N)];
     typename L::F x, y, z;
     bool front_facing = true;
     std::uint32_t primitive = 0;
     // For ddx and ddy: per pixel in x and in y, the gradient of each
     // varying's interpolation plane (its numerator over q = 1/w for smooth
     // ones) and of q's, and 1/q at each lane.
-    float plane_dx[N > 0 ? N : 1], plane_dy[N > 0 ? N : 1];
+    float plane_dx[detail::slots(N)], plane_dy[detail::slots(N)];
     float q_dx = 0.0f, q_dy = 0.0f;
-    Qualifier qualifier[N > 0 ? N : 1];
+    Qualifier qualifier[detail::slots(N)];
     typename L::F inv_q;
 };
 

@@ -21,6 +21,8 @@ if(CONSUMER_IO)
   endif()
   add_executable(scanrast_consumer_io "${CMAKE_CURRENT_LIST_DIR}/write_png.cpp")
   target_link_libraries(scanrast_consumer_io PRIVATE scanrast::io)
+  # Its program's header is included from scanrast's program_passes.hpp: on the include path.
+  target_include_directories(scanrast_consumer_io PRIVATE "${CMAKE_CURRENT_LIST_DIR}")
   set(consumer scanrast_consumer_io)
 else()
   add_executable(scanrast_consumer main.cpp)

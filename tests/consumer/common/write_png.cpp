@@ -1,13 +1,23 @@
 // A consumer of scanrast::io, built with the consumer's default flags: draws
 // a sphere, writes it as a PNG and reads it back. Exits 0 when the file holds
 // the framebuffer's pixels and the fast path ran the widest SIMD variant the
-// CPU has (no -m flags needed for it).
+// CPU has (no -m flags needed for it), for the built-in lighting and for the
+// consumer's own program (tint_program.hpp), which must cover the pixels the
+// reference covers.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
 #include <scanrast/io/image.hpp>
 #include <scanrast/scanrast.hpp>
+
+struct TintUniforms {
+    glm::mat4 mvp;
+    float cut;  // window rows below this are discarded
+};
+#define SCANRAST_PROGRAM Tint
+#define SCANRAST_PROGRAM_FILE "tint_program.hpp"
+#include <scanrast/program_passes.hpp>
 
 int main(int argc, char** argv) {
     const std::string path = argc > 1 ? argv[1] : "consumer.png";
@@ -37,6 +47,33 @@ int main(int argc, char** argv) {
         }
     if (lit == 0) {
         std::fprintf(stderr, "the sphere covered no pixel\n");
+        return 1;
+    }
+    // The program on both paths: the same pixels covered, colours within 1/255.
+    const TintUniforms tint{p.projection * p.view, 5.0f};
+    scanrast::Framebuffer fast(16, 12), reference(16, 12);
+    fast.clear({0, 0, 0, 0});
+    reference.clear({0, 0, 0, 0});
+    scanrast::Options o;
+    scanrast::draw(fast, scanrast::uv_sphere(8, 16), tint, o);
+    o.path = scanrast::Path::reference;
+    scanrast::draw(reference, scanrast::uv_sphere(8, 16), tint, o);
+    int shaded = 0;
+    for (int y = 0; y < fb.height(); ++y)
+        for (int x = 0; x < fb.width(); ++x) {
+            const scanrast::Rgba8 a = fast.colour(x, y), b = reference.colour(x, y);
+            if (a.a != b.a || std::abs(a.r - b.r) > 1 || std::abs(a.g - b.g) > 1 || std::abs(a.b - b.b) > 1) {
+                std::fprintf(stderr, "program: pixel (%d, %d) differs between the paths\n", x, y);
+                return 1;
+            }
+            if (y < 5 && a.a != 0) {
+                std::fprintf(stderr, "program: pixel (%d, %d) was not discarded\n", x, y);
+                return 1;
+            }
+            shaded += a.a != 0;
+        }
+    if (shaded == 0) {
+        std::fprintf(stderr, "the program covered no pixel\n");
         return 1;
     }
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))

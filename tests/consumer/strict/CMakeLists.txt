@@ -1,6 +1,6 @@
 # Compiles, through add_subdirectory (so that scanrast's include directory is a
 # plain -I, not a system one), every public header on its own and the README's
-# "Using it" example with strict warnings as errors. The example is extracted
+# "Using it" example and its user program with strict warnings as errors. The example is extracted
 # from README.md at configure time: its #include lines first, the rest as the
 # body of main().
 cmake_minimum_required(VERSION 3.20)
@@ -73,6 +73,33 @@ add_executable(readme_example "${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp")
 target_link_libraries(readme_example PRIVATE scanrast::io)
 set_target_properties(readme_example PROPERTIES RUNTIME_OUTPUT_DIRECTORY "$<1:${CMAKE_BINARY_DIR}/bin>")
 
-foreach(target IN ITEMS strict_headers strict_io_headers readme_example)
+# The README's user program (its "User programs" section: the program's
+# header, then the source file that compiles and draws it), with the header's
+# directory on the include path as that section asks.
+file(READ "${SCANRAST_SOURCE_DIR}/README.md" readme)
+string(FIND "${readme}" "\n## User programs" at)
+if(at LESS 0)
+  message(FATAL_ERROR "README.md has no section '## User programs'")
+endif()
+string(SUBSTRING "${readme}" ${at} -1 readme)
+set(program_files stripes_program.hpp program_example.cpp)
+foreach(file IN LISTS program_files)
+  string(FIND "${readme}" "```cpp\n" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "README.md's 'User programs' has fewer than two ```cpp blocks")
+  endif()
+  math(EXPR at "${at} + 7")
+  string(SUBSTRING "${readme}" ${at} -1 readme)
+  string(FIND "${readme}" "```" end)
+  string(SUBSTRING "${readme}" 0 ${end} snippet)
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/program_example/${file}" "${snippet}")
+  string(SUBSTRING "${readme}" ${end} -1 readme)
+endforeach()
+add_executable(readme_program "${CMAKE_CURRENT_BINARY_DIR}/program_example/program_example.cpp")
+target_include_directories(readme_program PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/program_example")
+target_link_libraries(readme_program PRIVATE scanrast::scanrast)
+set_target_properties(readme_program PROPERTIES RUNTIME_OUTPUT_DIRECTORY "$<1:${CMAKE_BINARY_DIR}/bin>")
+
+foreach(target IN ITEMS strict_headers strict_io_headers readme_example readme_program)
   target_compile_options(${target} PRIVATE ${strict_flags})
 endforeach()

@@ -17,6 +17,13 @@
 #error "fast/pass/ headers are compiled through fast/foreach_pass.hpp"
 #endif
 
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+// Unoptimised, GCC's AVX-512 gathers and scatters are macros that cast masks
+// to signed types, which -Wsign-conversion reports in the consumer's build.
+#pragma GCC diagnostic ignored "-Wsign-conversion"
+#endif
+
 namespace scanrast::fast::SCANRAST_PASS_NS {
 
 #if SCANRAST_PASS_WIDTH == 16 && SCANRAST_PASS_AVX512CD && SCANRAST_PASS_AVX512VL
@@ -177,3 +184,7 @@ inline void rasterize_group(const PackedVertex*, const TriangleGroup&, const Ras
 #endif
 
 }  // namespace scanrast::fast::SCANRAST_PASS_NS
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif

@@ -20,6 +20,9 @@
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// Without optimisation its AVX-512 gathers are macros that cast masks to
+// signed types, which -Wsign-conversion reports in the consumer's build.
+#pragma GCC diagnostic ignored "-Wsign-conversion"
 #endif
 
 namespace scanrast::fast::SCANRAST_PASS_NS::simd {

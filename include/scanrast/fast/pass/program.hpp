@@ -55,7 +55,7 @@ constexpr int N = simd::width;
 
 // Lanes i of a mesh's per-vertex array of structures of C floats, vertices
 // base + i (the last one repeated past `count`), component by component.
-template <int C, class T>
+template <std::size_t C, class T>
 SCANRAST_LANE_INLINE void load_columns(const T* a, std::size_t base, std::size_t count, F (&out)[C]) {
     const float* p = reinterpret_cast<const float*>(a);
     if constexpr (C == 3) {
@@ -66,9 +66,9 @@ SCANRAST_LANE_INLINE void load_columns(const T* a, std::size_t base, std::size_t
     }
     alignas(64) float cols[C][N];
     for (std::size_t i = 0; i < std::size_t(N); ++i) SCANRAST_UNROLL
-    for (int c = 0; c < C; ++c) cols[c][i] = p[C * (base + std::min(i, count - 1)) + std::size_t(c)];
+    for (std::size_t c = 0; c < C; ++c) cols[c][i] = p[C * (base + std::min(i, count - 1)) + c];
     SCANRAST_UNROLL
-    for (int c = 0; c < C; ++c) out[c] = F::load(cols[c]);
+    for (std::size_t c = 0; c < C; ++c) out[c] = F::load(cols[c]);
 }
 
 SCANRAST_LANE_INLINE void load_vertex_in(const Mesh& m, std::size_t base, std::size_t count, VertexIn<Lanes>& in) {
@@ -131,8 +131,8 @@ struct Triangle {
 // planes a q for smooth ones), and their gradients per pixel for ddx, ddy.
 template <int V> struct ProgramPlanes {
     Plane<F> z, q;
-    Plane<F> v[V > 0 ? V : 1];
-    F flat[V > 0 ? V : 1];
+    Plane<F> v[scanrast::detail::slots(V)];
+    F flat[scanrast::detail::slots(V)];
     bool perspective;
     FragmentIn<Lanes, V> in;  // the per-triangle part of every fragment's input
 };
@@ -460,7 +460,7 @@ template <class P> inline std::uint32_t vertex_stage(FastDraw& d, std::size_t be
         for (int r = 0; r < 4; ++r) vo.position[r] = F::set1(r == 3 ? 1.0f : 0.0f);
         for (int k = 0; k < V; ++k) vo.varying[k] = F::set1(0.0f);
         P::template vertex<Lanes>(u, in, vo);
-        alignas(64) float c[4][N], zs[N], iws[N], vary[V > 0 ? V : 1][N];
+        alignas(64) float c[4][N], zs[N], iws[N], vary[scanrast::detail::slots(V)][N];
         alignas(64) std::int32_t xs[N], ys[N];
         alignas(64) std::uint32_t code[N];
         SCANRAST_UNROLL
