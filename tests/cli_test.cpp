@@ -302,6 +302,20 @@ TEST_CASE("raw options: the llvmpipe reference program's --format, --blend, --de
     scanrast::render_raw(raw, expected, ro);
     const scanrast::Framebuffer got = raw_picture(in, "--format xyzwrgba --blend alpha --depth-write off", "c.png");
     CHECK(std::equal(got.colour_pixels().begin(), got.colour_pixels().end(), expected.colour_pixels().begin()));
+    // --path fast draws the same blended picture: the reference's coverage, colour within 1/255.
+    for (const char* threads : {"1", "3"}) {
+        const scanrast::Framebuffer fast = raw_picture(
+            in, std::string("--format xyzwrgba --blend alpha --depth-write off --path fast --threads ") + threads,
+            "cf.png");
+        int far = 0;
+        for (int y = 0; y < got.height(); ++y)
+            for (int x = 0; x < got.width(); ++x) {
+                const Rgba8 p = got.colour(x, y), q = fast.colour(x, y);
+                far +=
+                    std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b), std::abs(p.a - q.a)}) > 1;
+            }
+        CHECK(far == 0);
+    }
     // Depth: --depth-test off and --depth-write off each leave it at the clear value, 1.
     for (const char* opt : {"--depth-test off", "--depth-write off"}) {
         CAPTURE(opt);
@@ -347,9 +361,6 @@ TEST_CASE("raw options: a bad value is exit code 2 and one line naming it") {
     }
     check_bad(raw + "--path gpu", "--path must be reference or fast, not 'gpu'");
     check_bad(raw + "--threads -1", "--threads must be >= 0");
-    // The fast path draws neither blending nor vertex alpha below 1 yet, and says to use the reference.
-    check_bad("raw " + quads + " " + out + " --format xyzwrgba --path fast", "Path::reference");
-    check_bad(raw + "--blend alpha --path fast", "Options::blend is BlendMode::alpha");
     // A line of the other format's length.
     check_bad("raw " + quads + " " + out, "blend-quads.txt:2: expected 21 numbers (3 x 'x y z w r g b'), found 24");
     check_bad(raw + "--format xyzwrgba", "opaque.txt:2: expected 24 numbers (3 x 'x y z w r g b a'), found 21");

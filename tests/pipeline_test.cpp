@@ -1188,7 +1188,9 @@ TEST_CASE("views: a bad view is refused on both paths, naming what is wrong, not
         }
 }
 
-TEST_CASE("Path::fast refuses blending, a colour mask, BGRA8 and views, naming the setting; nothing drawn") {
+TEST_CASE(
+    "Path::fast refuses blending, a colour mask, BGRA8 and views with the built-in lighting, naming the setting; "
+    "nothing drawn") {
     Framebuffer fb = busy_framebuffer(16, 16);
     const Mesh quad = screen_quad();
     const std::vector<ClipVertex> v = full_viewport_quad(0.0f);
@@ -1206,10 +1208,6 @@ TEST_CASE("Path::fast refuses blending, a colour mask, BGRA8 and views, naming t
         fb, [&] { scanrast::draw(fb, quad, blended); }, blend_msg);
     expect_error(
         fb, [&] { scanrast::draw(fb, quad, masked); }, mask_msg);
-    expect_error(
-        fb, [&] { scanrast::draw_triangles(fb, triangles, blended.options); }, blend_msg);
-    expect_error(
-        fb, [&] { scanrast::draw_indexed(fb, corners, indices, masked.options); }, mask_msg);
     for (const scanrast::BlendMode m :
          {scanrast::BlendMode::premultiplied, scanrast::BlendMode::additive, scanrast::BlendMode::multiply}) {
         Pipeline p = blended;
@@ -1233,16 +1231,12 @@ TEST_CASE("Path::fast refuses blending, a colour mask, BGRA8 and views, naming t
     const Pipeline fast = lit_pipeline(16, 16, Path::fast);
     CHECK_THROWS_WITH_AS(scanrast::draw(bgra, quad, fast),
                          doctest::Contains("a bgra8 framebuffer is drawn by Path::reference only"), scanrast::error);
-    CHECK_THROWS_WITH_AS(scanrast::draw_triangles(bgra, triangles, Options{}),
-                         doctest::Contains("set Options::path to Path::reference"), scanrast::error);
     for (const scanrast::Bgra8 px : bgra.colour_pixels()) CHECK(px == scanrast::Bgra8{});
     Framebuffer target(16, 16);
     const Framebuffer untouched = target;
     CHECK_THROWS_WITH_AS(scanrast::draw(target.view(), quad, fast),
                          doctest::Contains("a framebuffer view (rgba8) is drawn by Path::reference only"),
                          scanrast::error);
-    CHECK_THROWS_WITH_AS(scanrast::draw_indexed(target.view(), corners, indices, Options{}),
-                         doctest::Contains("a framebuffer view (rgba8)"), scanrast::error);
     CHECK(same_pixels(target, untouched));
     // On the reference every one of them draws: blended over the busy picture, something changes.
     for (Pipeline p : {blended, masked}) {
@@ -1264,4 +1258,43 @@ TEST_CASE("Path::fast refuses blending, a colour mask, BGRA8 and views, naming t
     scanrast::draw(a, quad, blended);
     scanrast::draw(b, quad, ref_blended);
     CHECK(same_pixels(a, b));
+    (void)triangles, (void)corners, (void)indices;
+}
+
+TEST_CASE("clip-space input on Path::fast with blending, a mask, BGRA8, views or alpha: as the reference draws it") {
+    const std::vector<ClipVertex> v = full_viewport_quad(0.0f);
+    std::vector<ClipVertex> translucent = v;
+    for (std::size_t i = 0; i < translucent.size(); ++i)
+        translucent[i].colour = {0.9f, 0.2f * float(i), 0.5f, 0.25f + 0.2f * float(i)};
+    const auto corners = std::span<const ClipVertex>(translucent);
+    const auto indices = std::span<const std::uint32_t>(quad_indices);
+    for (const scanrast::BlendMode mode : {scanrast::BlendMode::none, scanrast::BlendMode::alpha,
+                                           scanrast::BlendMode::additive, scanrast::BlendMode::multiply})
+        for (const bool masked : {false, true}) {
+            CAPTURE(scanrast::blend_name(mode));
+            CAPTURE(masked);
+            Options o;
+            o.blend = mode;
+            if (masked) o.colour_mask.g = false;
+            Framebuffer fast = busy_framebuffer(16, 16), ref = fast;
+            scanrast::FramebufferBgra8 bgra(16, 16);
+            bgra.clear({0.3f, 0.6f, 0.1f, 1.0f});
+            scanrast::FramebufferBgra8 bgra_ref = bgra;
+            Framebuffer viewed = fast;
+            scanrast::draw_indexed(fast, corners, indices, o);
+            scanrast::draw_triangles(bgra, std::span<const ClipVertex>(translucent).first(3), o);
+            scanrast::draw_indexed(viewed.view(), corners, indices, o);
+            o.path = Path::reference;
+            scanrast::draw_indexed(ref, corners, indices, o);
+            scanrast::draw_triangles(bgra_ref, std::span<const ClipVertex>(translucent).first(3), o);
+            int far = 0;
+            for (int y = 0; y < 16; ++y)
+                for (int x = 0; x < 16; ++x) {
+                    const glm::vec4 d = glm::abs(fast.read(x, y) - ref.read(x, y));
+                    const glm::vec4 e = glm::abs(bgra.read(x, y) - bgra_ref.read(x, y));
+                    far += std::max({d.r, d.g, d.b, d.a, e.r, e.g, e.b, e.a}) > 1.5f / 255.0f;
+                }
+            CHECK(far == 0);
+            CHECK(same_pixels(fast, viewed));
+        }
 }

@@ -31,24 +31,36 @@ namespace detail {
 // rather than drawn more slowly than asked.
 [[noreturn]] inline void refuse_fast_target(const std::string& target) {
     throw error(target +
-                " is drawn by Path::reference only (Path::fast draws owned RGBA8 framebuffers); set "
-                "Options::path to Path::reference");
+                " is drawn by Path::reference only with the built-in lighting (Path::fast draws owned RGBA8 "
+                "framebuffers, and any target with a program); set Options::path to Path::reference");
 }
 
 // Clip-space input on the path the options pick: the fast path takes the
 // default shader only (its fragment stage is built in); the reference any.
-// Float framebuffers go to the reference whatever the path.
-template <class Colour, class Shader> bool clip_input_on_fast_path(const Options& o) {
-    if (o.path != Path::fast) return false;
+// Owned float framebuffers go to the reference whatever the path (as
+// before views existed). On the fast path, RGBA8 targets with no blending or
+// mask and colours in [0, 1] with alpha 1 take the built-in rasterizer
+// (fast::draw_clip); every other target and state the ClipColour programs
+// (fast::draw_clip_program).
+enum class ClipRoute { reference, fast, fast_program };
+template <class Colour, class Shader>
+ClipRoute clip_route(const Options& o, std::span<const ClipVertex> vertices, bool owned) {
+    if (o.path != Path::fast) return ClipRoute::reference;
     if constexpr (!std::is_same_v<Shader, InterpolatedColour>)
         throw error("a custom shader runs on Path::reference only (set Options::path)");
-    if constexpr (std::is_same_v<Colour, Bgra8>) refuse_fast_target("a bgra8 framebuffer");
-    if constexpr (!std::is_same_v<Colour, Rgba8>) return false;
-    require_fast_path(o);
-    return true;
+    if constexpr (std::is_same_v<Colour, glm::vec4>)
+        if (owned) return ClipRoute::reference;
+    if (!owned || !std::is_same_v<Colour, Rgba8> || o.blend != BlendMode::none || !o.colour_mask.all())
+        return ClipRoute::fast_program;
+    for (const ClipVertex& v : vertices)
+        if (!(v.colour.r >= 0.0f && v.colour.r <= 1.0f && v.colour.g >= 0.0f && v.colour.g <= 1.0f &&
+              v.colour.b >= 0.0f && v.colour.b <= 1.0f && v.colour.a == 1.0f))
+            return ClipRoute::fast_program;
+    return ClipRoute::fast;
 }
 
-// A view: checked, and drawn by the reference only (until the fast path takes views).
+// A view with the built-in lighting: checked, and drawn by the reference
+// only (the fast path draws views with user programs).
 inline void check_view_target(const FramebufferView& fb, const Options& o) {
     validate(fb);
     if (o.path == Path::fast) refuse_fast_target("a framebuffer view (" + format_name(fb.colour.format) + ")");
@@ -67,8 +79,14 @@ template <class Colour, class Shader = InterpolatedColour>
 Stats draw_indexed(BasicFramebuffer<Colour>& fb, std::span<const ClipVertex> vertices,
                    std::span<const std::uint32_t> indices, const Options& options = {}, Shader shade = {}) {
     validate_indices(indices, vertices.size());
-    if (detail::clip_input_on_fast_path<Colour, Shader>(options))
-        if constexpr (std::is_same_v<Colour, Rgba8>) return fast::draw_clip(fb, vertices, indices, false, options);
+    switch (detail::clip_route<Colour, Shader>(options, vertices, true)) {
+        case detail::ClipRoute::fast:
+            if constexpr (std::is_same_v<Colour, Rgba8>) return fast::draw_clip(fb, vertices, indices, false, options);
+            break;
+        case detail::ClipRoute::fast_program:
+            return fast::draw_clip_program(fb.view(), vertices, indices, false, options);
+        case detail::ClipRoute::reference: break;
+    }
     const detail::TriangleContext ctx = detail::triangle_context(options, fb.width(), fb.height());
     return detail::draw_assembled(fb.view(), ctx, vertices, indices, shade);
 }
@@ -79,8 +97,10 @@ Stats draw_indexed(BasicFramebuffer<Colour>& fb, std::span<const ClipVertex> ver
 template <class Shader = InterpolatedColour>
 Stats draw_indexed(const FramebufferView& fb, std::span<const ClipVertex> vertices,
                    std::span<const std::uint32_t> indices, const Options& options = {}, Shader shade = {}) {
-    detail::check_view_target(fb, options);
+    validate(fb);
     validate_indices(indices, vertices.size());
+    if (detail::clip_route<Rgba8, Shader>(options, vertices, false) == detail::ClipRoute::fast_program)
+        return fast::draw_clip_program(fb, vertices, indices, false, options);
     const detail::TriangleContext ctx = detail::triangle_context(options, fb.width(), fb.height());
     return detail::draw_assembled(fb, ctx, vertices, indices, shade);
 }
@@ -107,16 +127,23 @@ template <class Colour, class Shader = InterpolatedColour>
 Stats draw_triangles(BasicFramebuffer<Colour>& fb, std::span<const ClipVertex> vertices, const Options& options = {},
                      Shader shade = {}) {
     detail::check_triangle_list(vertices);
-    if (detail::clip_input_on_fast_path<Colour, Shader>(options))
-        if constexpr (std::is_same_v<Colour, Rgba8>) return fast::draw_clip(fb, vertices, {}, true, options);
+    switch (detail::clip_route<Colour, Shader>(options, vertices, true)) {
+        case detail::ClipRoute::fast:
+            if constexpr (std::is_same_v<Colour, Rgba8>) return fast::draw_clip(fb, vertices, {}, true, options);
+            break;
+        case detail::ClipRoute::fast_program: return fast::draw_clip_program(fb.view(), vertices, {}, true, options);
+        case detail::ClipRoute::reference: break;
+    }
     return detail::draw_triangle_list(fb.view(), vertices, options, shade);
 }
 
 template <class Shader = InterpolatedColour>
 Stats draw_triangles(const FramebufferView& fb, std::span<const ClipVertex> vertices, const Options& options = {},
                      Shader shade = {}) {
-    detail::check_view_target(fb, options);
+    validate(fb);
     detail::check_triangle_list(vertices);
+    if (detail::clip_route<Rgba8, Shader>(options, vertices, false) == detail::ClipRoute::fast_program)
+        return fast::draw_clip_program(fb, vertices, {}, true, options);
     return detail::draw_triangle_list(fb, vertices, options, shade);
 }
 

@@ -148,6 +148,11 @@ struct ProgramKernels {
 // incomplete, the program was not compiled in this translation unit (see
 // the header comment).
 template <class Uniforms> struct ProgramTable;
+
+// The uniforms (none) of the programs the fast path draws clip-space input
+// with where its built-in rasterizer does not (programs/clip_colour.hpp).
+struct ClipColourUniforms {};
+struct ClipFlatColourUniforms {};
 }  // namespace detail
 
 }  // namespace scanrast

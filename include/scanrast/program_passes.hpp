@@ -7,13 +7,14 @@
 //   #include <scanrast/program_passes.hpp>
 //
 // The program header has no include guard and includes nothing itself:
-// include what it needs before this header. It is compiled once per pass,
+// include what it needs (and <scanrast/scanrast.hpp>, for draw()) before
+// this header. It is compiled once per pass,
 // in namespace scanrast_programs::<pass> (avx512, avx2, sse2, scalar). Do
 // this once per program in a program (several translation units may each
 // do it: the definitions are inline). Each program needs its own Uniforms
 // type. No include guard: it runs again for each program.
 
-#include "scanrast.hpp"
+#include "fast/dispatch.hpp"
 
 #if SCANRAST_CXX20
 #if !defined(SCANRAST_PROGRAM) || !defined(SCANRAST_PROGRAM_FILE)

@@ -171,4 +171,13 @@ inline void set_simd_width(int width) {
 }
 
 }  // namespace scanrast
+// The programs that draw clip-space input where the built-in rasterizer
+// does not (blending, masks, other formats, views), compiled per pass.
+#define SCANRAST_PROGRAM ClipColour
+#define SCANRAST_PROGRAM_FILE "../../programs/clip_colour.hpp"  // from fast/pass/program_user.hpp
+#include "../program_passes.hpp"
+#define SCANRAST_PROGRAM ClipFlatColour
+#define SCANRAST_PROGRAM_FILE "../../programs/clip_flat_colour.hpp"
+#include "../program_passes.hpp"
+
 #endif  // SCANRAST_CXX20

@@ -463,6 +463,43 @@ inline Stats draw_clip(Framebuffer& fb, std::span<const ClipVertex> vertices, st
     r.draw_clip(vertices, indices, triangle_list, o);
     return r.flush(fb);
 }
+
+// Clip-space vertices on the fast path through the ClipColour programs
+// (programs/clip_colour.hpp): any target, blending, colour masks, colours
+// as given (as the reference takes them). The vertices become a mesh whose
+// attribute 0 is the clip position.
+inline Stats draw_clip_program(const FramebufferView& fb, std::span<const ClipVertex> vertices,
+                               std::span<const std::uint32_t> indices, bool triangle_list, const Options& o) {
+    if (vertices.size() > UINT32_MAX)
+        throw error("vertex count " + std::to_string(vertices.size()) + " is over 2^32 - 1");
+    Mesh m;
+    m.positions.resize(vertices.size());
+    m.colours.resize(vertices.size());
+    m.alphas.resize(vertices.size());
+    m.attributes.push_back({4, std::vector<float>(4 * vertices.size())});
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+        const ClipVertex& v = vertices[i];
+        m.positions[i] = glm::vec3(v.position);
+        m.colours[i] = glm::vec3(v.colour);
+        m.alphas[i] = v.colour.a;
+        for (int c = 0; c < 4; ++c) m.attributes[0].values[4 * i + std::size_t(c)] = v.position[c];
+    }
+    if (triangle_list) {
+        m.indices.resize(vertices.size());
+        for (std::size_t i = 0; i < vertices.size(); ++i) m.indices[i] = std::uint32_t(i);
+    } else {
+        m.indices.assign(indices.begin(), indices.end());
+    }
+    Renderer& r = thread_renderer(o.threads);
+    const bool flat = o.shading == Shading::flat;
+    static constexpr detail::ClipColourUniforms smooth_uniforms{};
+    static constexpr detail::ClipFlatColourUniforms flat_uniforms{};
+    const detail::ProgramKernels* k =
+        flat ? detail::ProgramTable<detail::ClipFlatColourUniforms>::for_width(r.simd_width())
+             : detail::ProgramTable<detail::ClipColourUniforms>::for_width(r.simd_width());
+    r.draw_program(m, flat ? static_cast<const void*>(&flat_uniforms) : &smooth_uniforms, *k, o);
+    return r.flush(fb);
+}
 }  // namespace fast
 
 }  // namespace scanrast

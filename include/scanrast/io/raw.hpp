@@ -138,7 +138,7 @@ struct RawOptions {
     bool depth_test = true;             // DepthFunc::less; off also stops depth writes, as in GL
     bool depth_write = true;            // after the clear, which always clears depth to 1
     glm::vec4 clear{0.0f, 0.0f, 0.0f, 1.0f};
-    Path path = Path::reference;  // raw colours may be anything (outside [0, 1], NaN), which only the reference takes
+    Path path = Path::reference;  // the definition; Path::fast takes every raw input too (as draw_triangles)
     int threads = 1;              // Path::fast
 };
 
