@@ -1,11 +1,13 @@
 // Clip-space input (draw_indexed, draw_triangles) on the path Options::path
 // picks: Path::fast runs the fast path with Options::threads threads, its
 // coverage the reference's pixel for pixel, colour within 1/255, depth
-// within 1e-6, the same statistics and errors; what it cannot draw (a
-// custom shader, colours outside [0, 1]) it refuses.
+// within 1e-6, the same statistics and errors; a custom shader it refuses
+// (colours outside [0, 1], blending and other targets it draws through its
+// ClipColour program).
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -198,7 +200,7 @@ TEST_CASE("clip-space input: a large draw (lit chunk by chunk) matches the refer
     }
 }
 
-TEST_CASE("clip-space input on Path::fast: the reference's errors, and a refusal of what it cannot draw") {
+TEST_CASE("clip-space input on Path::fast: the reference's errors, a custom shader refused, any colour drawn") {
     const std::vector<ClipVertex> v = {vertex(-0.5f, -0.5f, 0, 1, {1, 0, 0}), vertex(0.5f, -0.5f, 0, 1, {0, 1, 0}),
                                        vertex(0, 0.5f, 0, 1, {0, 0, 1})};
     Framebuffer fb(16, 16);
@@ -228,17 +230,24 @@ TEST_CASE("clip-space input on Path::fast: the reference's errors, and a refusal
     Options ro;
     ro.path = scanrast::Path::reference;
     CHECK(scanrast::draw_triangles(fb, std::span<const ClipVertex>(v), ro, white).fragments_passed > 0);
-    // Colours outside [0, 1] (or alpha not 1): the reference interpolates them as given; the fast path cannot.
+    // Colours outside [0, 1] (or alpha not 1): both paths interpolate them as given (the fast path
+    // through its ClipColour program) and clamp at the store, NaN as 0.
     fb = before;
     const float nan = std::numeric_limits<float>::quiet_NaN();
     for (const glm::vec4 c :
          {glm::vec4(1.5f, 0, 0, 1), glm::vec4(0, -0.1f, 0, 1), glm::vec4(0, 0, 0, 0.5f), glm::vec4(nan, 0, 0, 1)}) {
         std::vector<ClipVertex> w = v;
         w[1].colour = c;
-        CHECK_THROWS_WITH_AS(scanrast::draw_triangles(fb, std::span<const ClipVertex>(w), Options{}),
-                             doctest::Contains("Path::reference"), scanrast::error);
-        CHECK(unchanged());
+        Framebuffer fast = before;
+        CHECK(scanrast::draw_triangles(fast, std::span<const ClipVertex>(w), Options{}).fragments_passed > 0);
         CHECK(scanrast::draw_triangles(fb, std::span<const ClipVertex>(w), ro).fragments_passed > 0);
+        int far = 0;
+        for (int y = 0; y < 16; ++y)
+            for (int x = 0; x < 16; ++x) {
+                const glm::vec4 d = glm::abs(fast.read(x, y) - fb.read(x, y));
+                far += std::max({d.r, d.g, d.b, d.a}) > 1.5f / 255.0f;
+            }
+        CHECK(far == 0);
         fb = before;
     }
     // A float framebuffer is drawn by the reference (documented), whatever the path.

@@ -1189,76 +1189,64 @@ TEST_CASE("views: a bad view is refused on both paths, naming what is wrong, not
 }
 
 TEST_CASE(
-    "Path::fast refuses blending, a colour mask, BGRA8 and views with the built-in lighting, naming the setting; "
-    "nothing drawn") {
-    Framebuffer fb = busy_framebuffer(16, 16);
-    const Mesh quad = screen_quad();
-    const std::vector<ClipVertex> v = full_viewport_quad(0.0f);
-    const auto corners = std::span<const ClipVertex>(v);
-    const auto indices = std::span<const std::uint32_t>(quad_indices);
-    const auto triangles = corners.first(3);
-    Pipeline blended = lit_pipeline(16, 16, Path::fast);
-    blended.options.blend = scanrast::BlendMode::alpha;
-    Pipeline masked = lit_pipeline(16, 16, Path::fast);
-    masked.options.colour_mask.b = false;
-    const std::initializer_list<std::string> blend_msg = {
-        "Options::blend is BlendMode::alpha", "Path::fast does not draw yet", "set Options::path to Path::reference"};
-    const std::initializer_list<std::string> mask_msg = {"Options::colour_mask", "Path::reference"};
-    expect_error(
-        fb, [&] { scanrast::draw(fb, quad, blended); }, blend_msg);
-    expect_error(
-        fb, [&] { scanrast::draw(fb, quad, masked); }, mask_msg);
-    for (const scanrast::BlendMode m :
-         {scanrast::BlendMode::premultiplied, scanrast::BlendMode::additive, scanrast::BlendMode::multiply}) {
-        Pipeline p = blended;
-        p.options.blend = m;
-        expect_error(fb, [&] { scanrast::draw(fb, quad, p); },
-                     {"Options::blend is BlendMode::" + scanrast::blend_name(m)});
-    }
-    // A Renderer (the fast path kept across frames) refuses them as it is given them: nothing is queued.
-    {
-        scanrast::Renderer r(1);
-        blended.options.threads = 1;
-        CHECK_THROWS_WITH_AS(r.draw(quad, blended), doctest::Contains("Options::blend is BlendMode::alpha"),
-                             scanrast::error);
-        CHECK_THROWS_WITH_AS(r.draw(quad, masked), doctest::Contains("Options::colour_mask"), scanrast::error);
-        const Framebuffer before = fb;
-        CHECK(r.flush(fb).triangles_in == 0);
-        CHECK(same_pixels(fb, before));
-    }
-    // BGRA8 and views.
-    scanrast::FramebufferBgra8 bgra(16, 16);
-    const Pipeline fast = lit_pipeline(16, 16, Path::fast);
-    CHECK_THROWS_WITH_AS(scanrast::draw(bgra, quad, fast),
-                         doctest::Contains("a bgra8 framebuffer is drawn by Path::reference only"), scanrast::error);
-    for (const scanrast::Bgra8 px : bgra.colour_pixels()) CHECK(px == scanrast::Bgra8{});
-    Framebuffer target(16, 16);
-    const Framebuffer untouched = target;
-    CHECK_THROWS_WITH_AS(scanrast::draw(target.view(), quad, fast),
-                         doctest::Contains("a framebuffer view (rgba8) is drawn by Path::reference only"),
-                         scanrast::error);
-    CHECK(same_pixels(target, untouched));
-    // On the reference every one of them draws: blended over the busy picture, something changes.
-    for (Pipeline p : {blended, masked}) {
-        p.options.path = Path::reference;
-        Framebuffer ref = fb;
-        CHECK(scanrast::draw(ref, quad, p).fragments_passed == 256);
-        CHECK_FALSE(same_pixels(ref, fb));
-    }
-    Pipeline ref_p = fast;
-    ref_p.options.path = Path::reference;
-    CHECK(scanrast::draw(bgra, quad, ref_p).fragments_passed == 256);
-    CHECK(scanrast::draw(target.view(), quad, ref_p).fragments_passed == 256);
-    // A float framebuffer is drawn by the reference whatever the path (as documented), blending included.
-    scanrast::FramebufferF a(16, 16), b(16, 16);
-    a.clear({0.5f, 0.5f, 0.5f, 1.0f});
-    b.clear({0.5f, 0.5f, 0.5f, 1.0f});
-    Pipeline ref_blended = blended;
-    ref_blended.options.path = Path::reference;
-    scanrast::draw(a, quad, blended);
-    scanrast::draw(b, quad, ref_blended);
-    CHECK(same_pixels(a, b));
-    (void)triangles, (void)corners, (void)indices;
+    "the built-in lighting on Path::fast with blending, a mask, material alpha, BGRA8 and views: as the reference") {
+    const Mesh sphere = scanrast::uv_sphere(12, 24);
+    Pipeline p = lit_pipeline(40, 30, Path::fast);
+    p.view = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3));
+    p.material.alpha = 0.4f;
+    for (const scanrast::Shading shading :
+         {scanrast::Shading::flat, scanrast::Shading::gouraud, scanrast::Shading::phong})
+        for (const scanrast::BlendMode mode :
+             {scanrast::BlendMode::none, scanrast::BlendMode::alpha, scanrast::BlendMode::premultiplied,
+              scanrast::BlendMode::additive, scanrast::BlendMode::multiply})
+            for (const bool masked : {false, true}) {
+                CAPTURE(int(shading));
+                CAPTURE(scanrast::blend_name(mode));
+                CAPTURE(masked);
+                p.options.shading = shading;
+                p.options.blend = mode;
+                p.options.colour_mask = {};
+                if (masked) p.options.colour_mask.b = false;
+                Framebuffer fast = busy_framebuffer(40, 30), ref = fast, viewed = fast;
+                scanrast::FramebufferBgra8 bgra(40, 30);
+                bgra.clear({0.3f, 0.6f, 0.1f, 1.0f});
+                scanrast::FramebufferBgra8 bgra_ref = bgra;
+                p.options.path = Path::fast;
+                const Stats sf = scanrast::draw(fast, sphere, p);
+                scanrast::draw(bgra, sphere, p);
+                scanrast::draw(viewed.view(), sphere, p);
+                p.options.path = Path::reference;
+                const Stats sr = scanrast::draw(ref, sphere, p);
+                scanrast::draw(bgra_ref, sphere, p);
+                CHECK(sf == sr);
+                CHECK(sr.fragments_passed > 0);
+                int far = 0;
+                for (int y = 0; y < 30; ++y)
+                    for (int x = 0; x < 40; ++x) {
+                        const glm::vec4 d = glm::abs(fast.read(x, y) - ref.read(x, y));
+                        const glm::vec4 e = glm::abs(bgra.read(x, y) - bgra_ref.read(x, y));
+                        far += std::max({d.r, d.g, d.b, d.a, e.r, e.g, e.b, e.a}) > 1.5f / 255.0f;
+                    }
+                CHECK(far == 0);
+                CHECK(same_pixels(fast, viewed));
+            }
+    // A Renderer queues them as draw() draws them.
+    scanrast::Renderer r(2);
+    p.options.path = Path::fast;
+    p.options.threads = 2;
+    p.options.blend = scanrast::BlendMode::alpha;
+    Framebuffer a = busy_framebuffer(40, 30), b = a;
+    r.draw(sphere, p);
+    r.flush(a);
+    p.options.path = Path::reference;
+    scanrast::draw(b, sphere, p);
+    int far = 0;
+    for (int y = 0; y < 30; ++y)
+        for (int x = 0; x < 40; ++x) {
+            const glm::vec4 d = glm::abs(a.read(x, y) - b.read(x, y));
+            far += std::max({d.r, d.g, d.b, d.a}) > 1.5f / 255.0f;
+        }
+    CHECK(far == 0);
 }
 
 TEST_CASE("clip-space input on Path::fast with blending, a mask, BGRA8, views or alpha: as the reference draws it") {

@@ -89,7 +89,7 @@ TEST_CASE("every standard scene: the fast path matches the reference") {
             CHECK(c.colour_mismatches == 0);
             CHECK(c.depth_mismatches == 0);
             test_support::check_same_stats(fs, rs);
-            if (name == "dense" || name == "fill") break;  // the phong run of these adds little
+            if (name == "dense" || name == "fill" || name == "blend") break;  // the phong run of these adds little
         }
     }
 }

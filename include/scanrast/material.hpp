@@ -23,6 +23,7 @@ struct Material {
     glm::vec3 specular{0.0f, 0.0f, 0.0f};  // ks
     glm::vec3 emission{0.0f, 0.0f, 0.0f};  // ke: light the surface gives off itself
     float shininess = 0.0f;                // the exponent of the specular term
+    float alpha = 1.0f;                    // the diffuse alpha: a lit colour's alpha (OpenGL 2.1, 2.14.1)
 };
 
 // Throws scanrast::error naming the first bad field (NaN, infinity,
@@ -34,6 +35,7 @@ inline void validate(const Material& m, std::string_view where = "material") {
     if (!detail::all_finite(m.specular)) fail("specular");
     if (!detail::all_finite(m.emission)) fail("emission");
     if (!std::isfinite(m.shininess)) fail("shininess");
+    if (!std::isfinite(m.alpha)) fail("alpha");
     if (m.shininess < 0.0f)
         throw error(std::string(where) + ".shininess is negative (" + std::to_string(m.shininess) + ")");
 }

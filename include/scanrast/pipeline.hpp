@@ -27,14 +27,6 @@
 namespace scanrast {
 
 namespace detail {
-// Path::fast draws owned RGBA8 framebuffers; another target is refused
-// rather than drawn more slowly than asked.
-[[noreturn]] inline void refuse_fast_target(const std::string& target) {
-    throw error(target +
-                " is drawn by Path::reference only with the built-in lighting (Path::fast draws owned RGBA8 "
-                "framebuffers, and any target with a program); set Options::path to Path::reference");
-}
-
 // Clip-space input on the path the options pick: the fast path takes the
 // default shader only (its fragment stage is built in); the reference any.
 // Owned float framebuffers go to the reference whatever the path (as
@@ -59,12 +51,6 @@ ClipRoute clip_route(const Options& o, std::span<const ClipVertex> vertices, boo
     return ClipRoute::fast;
 }
 
-// A view with the built-in lighting: checked, and drawn by the reference
-// only (the fast path draws views with user programs).
-inline void check_view_target(const FramebufferView& fb, const Options& o) {
-    validate(fb);
-    if (o.path == Path::fast) refuse_fast_target("a framebuffer view (" + format_name(fb.colour.format) + ")");
-}
 }  // namespace detail
 
 // Draws indexed triangles whose vertices are already in clip space (the
@@ -150,25 +136,24 @@ Stats draw_triangles(const FramebufferView& fb, std::span<const ClipVertex> vert
 // Draws a lit mesh: the whole pipeline. Returns what happened to the
 // triangles. Path::fast (the default) runs with Options::threads threads on
 // workers kept from call to call (fast::thread_renderer: one Renderer per
-// calling thread, its workers live until that thread exits). It draws into
-// RGBA8 framebuffers without blending or a colour mask and refuses those and
-// BGRA8 framebuffers; float ones are drawn by the reference whatever
-// Options::path asks.
+// calling thread, its workers live until that thread exits): its own
+// rasterizers for owned RGBA8 framebuffers with no blending, no colour mask
+// and a material alpha of 1, the built-in lighting's programs
+// (programs/gouraud.hpp, flat.hpp, phong.hpp) for every other state and
+// for BGRA8 framebuffers. Float framebuffers are drawn by the reference
+// whatever Options::path asks (as before the programs).
 template <class Colour> Stats draw(BasicFramebuffer<Colour>& fb, const Mesh& mesh, const Pipeline& p) {
-    if (p.options.path == Path::fast) {
-        if constexpr (std::is_same_v<Colour, Rgba8>) {
-            detail::require_fast_path(p.options);
-            return fast::draw(fb, mesh, p);
-        }
-        if constexpr (std::is_same_v<Colour, Bgra8>) detail::refuse_fast_target("a bgra8 framebuffer");
-    }
+    if constexpr (!std::is_same_v<Colour, glm::vec4>)
+        if (p.options.path == Path::fast) return fast::draw(fb.view(), mesh, p);
     return detail::draw_reference(fb.view(), mesh, p);
 }
 
-// A lit mesh into a view over the caller's memory, on Path::reference (a
-// view on Path::fast is refused, as is a bad view).
+// A lit mesh into a view over the caller's memory (checked first), on the
+// path Options::path picks; the fast path draws views through the built-in
+// lighting's programs.
 inline Stats draw(const FramebufferView& fb, const Mesh& mesh, const Pipeline& p) {
-    detail::check_view_target(fb, p.options);
+    validate(fb);
+    if (p.options.path == Path::fast) return fast::draw(fb, mesh, p);
     return detail::draw_reference(fb, mesh, p);
 }
 

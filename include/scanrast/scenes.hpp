@@ -1,6 +1,6 @@
 #pragma once
-// The five standard benchmark scenes (sphere, sphere-8lights, dense, fill,
-// field), built exactly as the benchmark scene definitions give them: camera
+// The standard benchmark scenes (sphere, sphere-8lights, dense, fill, field,
+// blend), built exactly as the benchmark scene definitions give them: camera
 // glm::perspective(45 deg, W/H, 0.1, 100) and glm::lookAt(eye, origin, +y),
 // lights in world space, global ambient 0.2, back faces culled, depth LESS,
 // clear to (0, 0, 0, 1) and depth 1.
@@ -40,6 +40,7 @@ struct Scene {
     std::vector<Light> lights;  // world space
     std::vector<Mesh> meshes;
     std::vector<SceneDraw> draws;
+    BlendMode blend = BlendMode::none;  // the scene's blending (`blend`: alpha), whatever the options say
 
     glm::mat4 view() const { return glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f)); }
     static glm::mat4 projection(int width, int height) {
@@ -53,7 +54,8 @@ struct Scene {
     }
 };
 
-inline constexpr std::array<std::string_view, 5> scene_names{"sphere", "sphere-8lights", "dense", "fill", "field"};
+inline constexpr std::array<std::string_view, 6> scene_names{"sphere", "sphere-8lights", "dense",
+                                                             "fill",   "field",          "blend"};
 
 namespace detail {
 // The fill scene's 16 quads, k = 15 (farthest) first, corners (+-8, +-5, -2 - 0.25 k).
@@ -89,13 +91,19 @@ inline Scene make_scene(std::string_view name) {
         }
         s.meshes.push_back(uv_sphere(256, 512));
         s.draws.push_back({0, materials::polished_silver, glm::mat4(1.0f)});
-    } else if (name == "fill") {
+    } else if (name == "fill" || name == "blend") {
         s.width = 1920;
         s.height = 1080;
         s.eye = {0, 0, 1};
         s.lights.push_back(directional_light({0, 0, 1}, white));
         s.meshes.push_back(detail::fill_layers());
-        s.draws.push_back({0, materials::brass, glm::mat4(1.0f)});
+        // blend: brass with diffuse alpha 0.25, every layer blended over the whole frame (back to front).
+        Material m = materials::brass;
+        if (name == "blend") {
+            m.alpha = 0.25f;
+            s.blend = BlendMode::alpha;
+        }
+        s.draws.push_back({0, m, glm::mat4(1.0f)});
     } else if (name == "field") {
         s.width = 1920;
         s.height = 1080;
@@ -111,7 +119,7 @@ inline Scene make_scene(std::string_view name) {
                     {0, rows[(i + j) % 3],
                      glm::translate(glm::mat4(1.0f), glm::vec3(-3.5f + float(i), 0.0f, -3.5f + float(j)))});
     } else {
-        throw error("unknown scene '" + std::string(name) + "' (sphere, sphere-8lights, dense, fill, field)");
+        throw error("unknown scene '" + std::string(name) + "' (sphere, sphere-8lights, dense, fill, field, blend)");
     }
     return s;
 }
@@ -127,6 +135,7 @@ inline Pipeline scene_pipeline(const Scene& s, int width, int height, LightingMo
     p.lights = s.lights;
     p.lighting_model = model;
     p.options = options;
+    if (s.blend != BlendMode::none) p.options.blend = s.blend;
     return p;
 }
 }  // namespace detail
@@ -155,12 +164,7 @@ Stats render(const Scene& s, BasicFramebuffer<Colour>& fb, LightingModel model =
             return render(s, fb, r, model, options);
         }
     fb.clear({0.0f, 0.0f, 0.0f, 1.0f}, 1.0f);
-    Pipeline p;
-    p.view = s.view();
-    p.projection = Scene::projection(fb.width(), fb.height());
-    p.lights = s.lights;
-    p.lighting_model = model;
-    p.options = options;
+    Pipeline p = detail::scene_pipeline(s, fb.width(), fb.height(), model, options);
     Stats total;
     for (const SceneDraw& d : s.draws) {
         p.model = d.model;

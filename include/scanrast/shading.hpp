@@ -31,7 +31,7 @@ struct PhongShader {
     // vertex normal does in the vertex stage.
     glm::vec4 operator()(const Fragment& f) const noexcept {
         const glm::vec3 n = unit_or_zero(f.eye_normal);
-        return glm::vec4(illuminate(environment, *material, f.eye_position, n), 1.0f);
+        return glm::vec4(illuminate(environment, *material, f.eye_position, n), material->alpha);
     }
 };
 

@@ -108,7 +108,7 @@ inline ClipVertex shade_vertex(const VertexTransform& t, const VertexShading& s,
     out.position = transform_point(t.model_view_projection, position);
     out.colour = glm::vec4(s.lighting ? illuminate(s.environment, *s.material, out.eye_position, out.eye_normal)
                                       : detail::saturate(unlit_colour),
-                           1.0f);
+                           s.lighting ? s.material->alpha : 1.0f);
     return out;
 }
 

@@ -179,5 +179,16 @@ inline void set_simd_width(int width) {
 #define SCANRAST_PROGRAM ClipFlatColour
 #define SCANRAST_PROGRAM_FILE "../../programs/clip_flat_colour.hpp"
 #include "../program_passes.hpp"
+// The built-in lighting as programs, for the targets and states its own
+// rasterizers do not draw.
+#define SCANRAST_PROGRAM Gouraud
+#define SCANRAST_PROGRAM_FILE "../../programs/gouraud.hpp"
+#include "../program_passes.hpp"
+#define SCANRAST_PROGRAM Flat
+#define SCANRAST_PROGRAM_FILE "../../programs/flat.hpp"
+#include "../program_passes.hpp"
+#define SCANRAST_PROGRAM Phong
+#define SCANRAST_PROGRAM_FILE "../../programs/phong.hpp"
+#include "../program_passes.hpp"
 
 #endif  // SCANRAST_CXX20

@@ -104,7 +104,7 @@ public:
     void draw(const Mesh& mesh, const Pipeline& p) {
         validate_structure(mesh, p.lighting);  // the index values are checked by binning, with index_error
         validate(p);
-        check_options(p.options);
+        check_options(p.options, true);  // blending and masks: through the lighting programs
         fast::FastDraw& d = next_draw();
         d.mesh = &mesh;
         d.clip = nullptr;
@@ -124,6 +124,9 @@ public:
         d.uniforms.lights = eye_space_lights(p);
         d.uniforms.lights_prepared = fast::prepare_lights(d.uniforms.material, d.uniforms.lights);
         queue_draw(d, p.options);
+        const Options& o = p.options;
+        if (o.blend != BlendMode::none || !o.colour_mask.all() || (p.lighting && p.material.alpha != 1.0f))
+            use_lit_program(d);
     }
     // A temporary mesh would be gone before flush() reads it.
     void draw(Mesh&&, const Pipeline&) = delete;
@@ -184,6 +187,8 @@ public:
                                 fb.has_depth() && fb.depth.stride_bytes == tight &&
                                 reinterpret_cast<std::uintptr_t>(fb.colour.data) % 4 == 0 &&
                                 reinterpret_cast<std::uintptr_t>(fb.depth.data) % 4 == 0;
+        for (std::size_t i = 0; i < draws_used_; ++i)
+            if (!draws_[i]->program && draws_[i]->mesh && !owned_like) use_lit_program(*draws_[i]);
         for (std::size_t i = 0; i < draws_used_; ++i)
             if (!draws_[i]->program && !owned_like)
                 throw error("Path::fast draws the built-in lighting into RGBA8 framebuffers with depth and rows of " +
@@ -368,6 +373,32 @@ private:
                         std::to_string(threads()) +
                         " threads (fixed when it was made; 0 means one per hardware thread)");
     }
+    // A queued draw of the built-in lighting, to be drawn through its
+    // programs (programs/gouraud.hpp, flat.hpp, phong.hpp): for blending,
+    // masks, alpha and targets other than an owned RGBA8 framebuffer.
+    void use_lit_program(fast::FastDraw& d) const {
+        const int w = simd_width();
+        const detail::GouraudUniforms u{&d.uniforms, !d.mesh->colours.empty()};
+        const detail::ProgramKernels* k = nullptr;
+        if (d.uniforms.per_pixel) {
+            static_cast<detail::GouraudUniforms&>(d.phong_uniforms) = u;
+            d.program_uniforms = &d.phong_uniforms;
+            k = detail::ProgramTable<detail::PhongUniforms>::for_width(w);
+        } else if (d.raster.shading == Shading::flat) {
+            static_cast<detail::GouraudUniforms&>(d.flat_uniforms) = u;
+            d.program_uniforms = &d.flat_uniforms;
+            k = detail::ProgramTable<detail::FlatUniforms>::for_width(w);
+        } else {
+            d.gouraud_uniforms = u;
+            d.program_uniforms = &d.gouraud_uniforms;
+            k = detail::ProgramTable<detail::GouraudUniforms>::for_width(w);
+        }
+        d.program = k;
+        d.program_flat = 0;
+        for (int i = 0; i < k->varying_count; ++i)
+            if (k->qualifiers[i] == Qualifier::flat) d.program_flat |= 1u << i;
+    }
+
     // The slot of the next draw; it is queued (draws_used_ counts it) by queue_draw only.
     fast::FastDraw& next_draw() {
         if (draws_used_ == draws_.size()) draws_.push_back(std::make_unique<fast::FastDraw>());
@@ -438,11 +469,12 @@ inline Renderer& thread_renderer(int threads) {
 }
 
 // One draw on the fast path, as draw() runs it.
-inline Stats draw(Framebuffer& fb, const Mesh& mesh, const Pipeline& p) {
+inline Stats draw(const FramebufferView& fb, const Mesh& mesh, const Pipeline& p) {
     Renderer& r = thread_renderer(p.options.threads);
     r.draw(mesh, p);
     return r.flush(fb);
 }
+inline Stats draw(Framebuffer& fb, const Mesh& mesh, const Pipeline& p) { return draw(fb.view(), mesh, p); }
 
 // Clip-space vertices on the fast path, as draw_indexed() and
 // draw_triangles() (triangle_list: every three vertices one triangle) run

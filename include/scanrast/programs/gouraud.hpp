@@ -1,0 +1,40 @@
+// The built-in lighting as a program (program.hpp): the lighting equations
+// per vertex (Gouraud shading), in eye space, both models and every light
+// type, as the fast path's vertex stage evaluates them (lanes::illuminate),
+// the colour interpolated perspective-correct; unlit meshes in their vertex
+// colours or the material's diffuse colour. Alpha is the material's diffuse
+// alpha. The fast path draws the built-in lighting through it where its
+// own rasterizer does not go (blending, colour masks, alpha, BGRA8, RGBA32F
+// and views). Copy it to start a program of your own.
+// No include guard, no #include: compiled once per pass.
+
+struct Gouraud {
+    using Uniforms = scanrast::detail::GouraudUniforms;
+    static constexpr scanrast::Qualifier varyings[] = {scanrast::Qualifier::smooth, scanrast::Qualifier::smooth,
+                                                       scanrast::Qualifier::smooth, scanrast::Qualifier::smooth};
+
+    // The lit (or unlit) colour of a vertex, alpha in out.varying[3].
+    template <class L>
+    static void vertex(const scanrast::detail::GouraudUniforms& u, const scanrast::VertexIn<L>& in,
+                       scanrast::VertexOut<L, 4>& out) {
+        using F = typename L::F;
+        const scanrast::fast::VertexUniforms& v = *u.lit;
+        transform_point(v.mvp, in.position, out.position);  // bit for bit the reference's
+        typename L::V3 c;
+        if (v.lighting) {
+            const typename L::V3 p = transform_point3(v.model_view, in.position);
+            const typename L::V3 n = normalize(transform_vector(v.normal, in.normal));
+            c = illuminate(v, p, n);  // emission + global ambient + the lights (lighting.hpp's equations)
+            out.varying[3] = F::set1(v.material.alpha);
+        } else {
+            c = u.mesh_colours ? typename L::V3{in.colour[0], in.colour[1], in.colour[2]} : splat3(v.material.diffuse);
+            c = {clamp01(c.x), clamp01(c.y), clamp01(c.z)};
+            out.varying[3] = F::set1(1.0f);
+        }
+        out.varying[0] = c.x, out.varying[1] = c.y, out.varying[2] = c.z;
+    }
+    template <class L>
+    static void fragment(const Uniforms&, const scanrast::FragmentIn<L, 4>& in, scanrast::FragmentOut<L>& out) {
+        for (int c = 0; c < 4; ++c) out.colour[c] = in.varying[c];
+    }
+};
