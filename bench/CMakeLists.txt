@@ -18,4 +18,6 @@ foreach(source IN LISTS SCANRAST_BENCH_SOURCES)
     scanrast_warnings
     benchmark::benchmark
     benchmark::benchmark_main)
+  # Not bench/ itself: its script `compare` would shadow <compare>.
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/programs")
 endforeach()

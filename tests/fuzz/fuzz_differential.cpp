@@ -8,11 +8,23 @@
 // of pixels each path writes must be the same; with flat shading and a
 // colour unique to each triangle (each has vertices of its own, at shared
 // positions), the image must be the same, which compares the coverage of
-// every triangle (the last one over a pixel shows).
+// every triangle (the last one over a pixel shows). Then the same mesh with
+// a user program (programs/fuzz_program.hpp: a varying of each qualifier,
+// discard on an exact pattern, any blend mode): the same pixels written, the
+// same Stats, colours within a few units.
 
 #include "fuzz_common.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
+
+struct FuzzProgramUniforms {
+    glm::mat4 mvp{1.0f};
+    float alpha = 1.0f;
+    bool discard = false;
+};
+#define SCANRAST_PROGRAM FuzzProgram
+#define SCANRAST_PROGRAM_FILE "programs/fuzz_program.hpp"
+#include <scanrast/program_passes.hpp>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     fuzz::Input in(data, size);
@@ -105,6 +117,41 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             if (ownership)
                 fuzz::check(a == b, "the paths give a pixel to different triangles",
                             at + ": reference r " + std::to_string(a.r) + ", fast r " + std::to_string(b.r));
+        }
+
+    // The program on both paths.
+    if (mesh.colours.empty()) return 0;
+    FuzzProgramUniforms u;
+    u.mvp = p.projection * p.view * p.model;
+    u.alpha = in.nice(0.0f, 1.0f);
+    u.discard = in.flag();
+    const scanrast::BlendMode modes[] = {scanrast::BlendMode::none, scanrast::BlendMode::alpha,
+                                         scanrast::BlendMode::premultiplied, scanrast::BlendMode::additive,
+                                         scanrast::BlendMode::multiply};
+    scanrast::Options o = p.options;
+    o.blend = modes[in.below(5)];
+    scanrast::Framebuffer pref = target.make(), pfast = target.make();
+    scanrast::Framebuffer wref = target.make(), wfast = target.make();  // where each path wrote
+    scanrast::Options ro = o;
+    ro.path = scanrast::Path::reference;
+    const scanrast::Stats prs = scanrast::draw(pref, mesh, u, ro);
+    const scanrast::Stats pfs = scanrast::draw(pfast, mesh, u, o);
+    FuzzProgramUniforms opaque = u;
+    opaque.alpha = 1.0f;
+    ro.blend = o.blend = scanrast::BlendMode::none;
+    for (auto& m : mesh.colours) m = glm::vec3(1.0f, 1.0f, 1.0f);  // written pixels white over the clear
+    scanrast::draw(wref, mesh, opaque, ro);
+    scanrast::draw(wfast, mesh, opaque, o);
+    fuzz::check_same_stats(prs, pfs);
+    for (int y = 0; y < target.height; ++y)
+        for (int x = 0; x < target.width; ++x) {
+            const std::string at = "(" + std::to_string(x) + ", " + std::to_string(y) + ")";
+            fuzz::check((wref.colour(x, y) == clear) == (wfast.colour(x, y) == clear),
+                        "the paths write a program's pixel differently", at);
+            const scanrast::Rgba8 a = pref.colour(x, y), b = pfast.colour(x, y);
+            const int d =
+                std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b), std::abs(a.a - b.a)});
+            fuzz::check(d <= 8, "the paths blend a program's pixel differently", at + ": by " + std::to_string(d));
         }
     return 0;
 }

@@ -189,16 +189,18 @@ SCANRAST_LANE_INLINE Rows rows_at(const BandTarget& bt, int row) {
     return r;
 }
 
-SCANRAST_LANE_INLINE F load_depth(const Rows& r, int x, M m) {
-    if (r.depth) return F::load(r.depth + x, m);
+// `whole`: every lane lies in the row, so the vector is moved whole (see
+// blend_whole_vectors: AVX2's masked moves are slow on AMD's cores).
+SCANRAST_LANE_INLINE F load_depth(const Rows& r, int x, M m, bool whole) {
+    if (r.depth) return load_lanes(r.depth + x, m, whole);
     alignas(64) float d[N];
     const std::uint32_t bits = m.bits();
     for (int i = 0; i < N; ++i)
         d[i] = bits >> i & 1u ? scanrast::detail::load_unaligned<float>(r.depth_bytes + 4 * (x + i)) : 0.0f;
     return F::load(d);
 }
-SCANRAST_LANE_INLINE void store_depth(const Rows& r, int x, F z, M m) {
-    if (r.depth) return z.store(r.depth + x, m);
+SCANRAST_LANE_INLINE void store_depth(const Rows& r, int x, F z, M m, bool whole, F there) {
+    if (r.depth) return store_lanes(r.depth + x, z, m, whole, there);
     alignas(64) float d[N];
     z.store(d);
     const std::uint32_t bits = m.bits();
@@ -212,7 +214,7 @@ SCANRAST_LANE_INLINE void store_depth(const Rows& r, int x, F z, M m) {
 // (the blend equation in float lanes, rounded once); every other target
 // pixel by pixel through blend.hpp's write_fragment.
 SCANRAST_LANE_INLINE void store_fragment_colour(const BandTarget& bt, const RasterState& s, const Rows& r, int x,
-                                                const F (&c)[4], M m) {
+                                                bool whole, const F (&c)[4], M m) {
     const bool eight_bit = bt.format != PixelFormat::rgba32f;
     if (eight_bit && bt.colour_aligned) {
         auto* p = reinterpret_cast<float*>(r.colour) + x;  // moved as float lanes: any bits
@@ -224,7 +226,7 @@ SCANRAST_LANE_INLINE void store_fragment_colour(const BandTarget& bt, const Rast
         I stored = I::set1(0);
         F dst[4];
         if (!plain) {
-            stored = simd::as_int(F::load(p, m));
+            stored = simd::as_int(load_lanes(p, m, whole));
             SCANRAST_UNROLL
             for (int i = 0; i < 4; ++i) {
                 const I byte = i == 0   ? stored
@@ -258,7 +260,7 @@ SCANRAST_LANE_INLINE void store_fragment_colour(const BandTarget& bt, const Rast
             for (int i = 0; i < 4; ++i) write |= keep[i] ? 0xffu << (8 * i) : 0u;
             px = (px & I::set1(std::int32_t(write))) | (stored & I::set1(std::int32_t(~write)));
         }
-        simd::as_float(px).store(p, m);
+        store_lanes(reinterpret_cast<std::uint32_t*>(p), px, m, whole);
         return;
     }
     alignas(64) float cs[4][N];
@@ -292,8 +294,11 @@ SCANRAST_LANE_INLINE void shade(const typename P::Uniforms& u, const BandTarget&
     counts.fragments += unsigned(std::popcount(cover.bits()));
     M pass = cover;
     const bool test = s.depth_test && r.depth_bytes;
+    const bool whole = blend_whole_vectors && cover.all();
+    F stored = z;
     if (test) {
-        pass = pass & depth_pass<Func>(z, load_depth(r, x, cover), s.depth_func);
+        stored = load_depth(r, x, cover, whole);
+        pass = pass & depth_pass<Func>(z, stored, s.depth_func);
         if (!pass.any()) return;
     }
     FragmentIn<Lanes, V>& in = p.in;
@@ -316,8 +321,8 @@ SCANRAST_LANE_INLINE void shade(const typename P::Uniforms& u, const BandTarget&
     pass = pass & ~out.discard;
     if (!pass.any()) return;
     counts.passed += unsigned(std::popcount(pass.bits()));
-    if (test && s.depth_write) store_depth(r, x, z, pass);
-    store_fragment_colour(bt, s, r, x, out.colour, pass);
+    if (test && s.depth_write) store_depth(r, x, z, pass, whole, stored);
+    store_fragment_colour(bt, s, r, x, whole, out.colour, pass);
 }
 
 // One triangle into the rows of one band: every pixel of its box in lanes
