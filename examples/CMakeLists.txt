@@ -18,6 +18,9 @@ foreach(source IN LISTS SCANRAST_EXAMPLE_SOURCES)
   target_link_libraries(${name} PRIVATE
     scanrast::io
     scanrast_warnings)
+  # User programs (programs/*.hpp) are included by scanrast's own header, so
+  # this directory is on the include path.
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   if(NOT name STREQUAL "gallery")
     list(APPEND _scanrast_numbered_examples ${name})
   endif()
