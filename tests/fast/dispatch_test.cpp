@@ -6,6 +6,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/check.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -21,15 +23,7 @@
 namespace {
 
 namespace fast = scanrast::fast;
-
-std::string error_of(void (*f)(int), int width) {
-    try {
-        f(width);
-    } catch (const scanrast::error& e) {
-        return e.what();
-    }
-    return "";
-}
+using test_support::error_message;
 
 // Resets the process's choice when a test that changed it ends, however it ends.
 struct AutomaticWidthAfter {
@@ -89,14 +83,14 @@ TEST_CASE("dispatch: a width that is not one, not compiled in or not run by this
     const int before = scanrast::simd_width();
     for (const int w : {7, -1, 2, 32}) {
         CAPTURE(w);
-        const std::string e = error_of(scanrast::set_simd_width, w);
+        const std::string e = error_message([&] { scanrast::set_simd_width(w); });
         CHECK(e.find("SIMD width " + std::to_string(w) + " is not 16, 8, 4 or 1") != std::string::npos);
         CHECK_THROWS_AS(scanrast::Renderer(1, w), scanrast::error);
     }
     for (const int w : {16, 8}) {
         CAPTURE(w);
         if (fast::cpu_runs(w)) continue;
-        const std::string e = error_of(scanrast::set_simd_width, w);
+        const std::string e = error_message([&] { scanrast::set_simd_width(w); });
         CHECK(e.find(w == 16 ? "needs AVX-512 F, BW, DQ, VL and CD" : "needs AVX2, FMA, BMI1, BMI2 and POPCNT") !=
               std::string::npos);
         CHECK_THROWS_AS(scanrast::Renderer(1, w), scanrast::error);
