@@ -16,8 +16,8 @@
 //   SCANRAST_PASS_ATTR   the target attribute; GCC does not give a target
 //                        region's instruction set to a friend function
 //                        defined in a class, so such friends need it
-//   SCANRAST_PASS_AVX512 (and _AVX512VL, _AVX512BW, _AVX512CD): 1 where
-//                        the pass has them, else 0
+//   SCANRAST_PASS_AVX512 1 in the avx512 pass (AVX-512 F, BW, DQ, VL and
+//                        CD, all of them), else 0
 // and is compiled inside a target region: every function it defines gets
 // the pass's instruction set. A template defined outside the region gets
 // none, even when instantiated inside it, so everything that touches lanes

@@ -19,7 +19,7 @@
 
 namespace scanrast::fast::SCANRAST_PASS_NS {
 
-#if SCANRAST_PASS_WIDTH == 16 && SCANRAST_PASS_AVX512CD && SCANRAST_PASS_AVX512VL
+#if SCANRAST_PASS_AVX512
 inline constexpr bool group_rasterizer = true;
 #else
 inline constexpr bool group_rasterizer = false;
@@ -39,7 +39,7 @@ struct TriangleGroup {
     int n = 0;
 };
 
-#if SCANRAST_PASS_WIDTH == 16 && SCANRAST_PASS_AVX512CD && SCANRAST_PASS_AVX512VL
+#if SCANRAST_PASS_AVX512
 // Intrinsics used directly: GCC 12's warnings about their self-initialised
 // undefined vectors are off here as in simd.hpp (bug 105593).
 #if defined(__GNUC__) && !defined(__clang__)

@@ -57,7 +57,6 @@ struct F {
     void store(float* p) const { _mm512_storeu_ps(p, v); }
     void store(float* p, M m) const { _mm512_mask_storeu_ps(p, m.m, v); }
     // Lanes in rows of 4: lane i is p[(i / 4) * stride + i % 4] (see row_address).
-#if SCANRAST_PASS_AVX512VL
     SCANRAST_ROWS_INLINE static F load_rows(const float* p, std::ptrdiff_t stride, M m) {
         __m512 r = _mm512_castps128_ps512(_mm_maskz_loadu_ps(__mmask8(m.m & 15u), p));
         r = _mm512_insertf32x4(r, _mm_maskz_loadu_ps(__mmask8(m.m >> 4 & 15u), row_address(p, stride, 1)), 1);
@@ -70,19 +69,6 @@ struct F {
         _mm_mask_storeu_ps(row_address(p, stride, 2), __mmask8(m.m >> 8 & 15u), _mm512_extractf32x4_ps(v, 2));
         _mm_mask_storeu_ps(row_address(p, stride, 3), __mmask8(m.m >> 12), _mm512_extractf32x4_ps(v, 3));
     }
-#else  // AVX-512F alone has no 128-bit masked moves: a masked gather and scatter
-    static __m512i row_offsets(std::ptrdiff_t stride) {
-        const __m512i i = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-        return _mm512_add_epi32(_mm512_and_si512(i, _mm512_set1_epi32(3)),
-                                _mm512_mullo_epi32(_mm512_srli_epi32(i, 2), _mm512_set1_epi32(std::int32_t(stride))));
-    }
-    SCANRAST_ROWS_INLINE static F load_rows(const float* p, std::ptrdiff_t stride, M m) {
-        return {_mm512_mask_i32gather_ps(_mm512_setzero_ps(), m.m, row_offsets(stride), p, 4)};
-    }
-    SCANRAST_ROWS_INLINE void store_rows(float* p, std::ptrdiff_t stride, M m) const {
-        _mm512_mask_i32scatter_ps(p, m.m, row_offsets(stride), v, 4);
-    }
-#endif
     static F ramp() { return {_mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15)}; }
     friend SCANRAST_PASS_ATTR F operator+(F a, F b) { return {_mm512_add_ps(a.v, b.v)}; }
     friend SCANRAST_PASS_ATTR F operator-(F a, F b) { return {_mm512_sub_ps(a.v, b.v)}; }
@@ -110,14 +96,10 @@ struct I {
     void store(std::int32_t* p) const { _mm512_storeu_si512(p, v); }
     void store(std::uint32_t* p, M m) const { _mm512_mask_storeu_epi32(p, m.m, v); }
     SCANRAST_ROWS_INLINE void store_rows(std::uint32_t* p, std::ptrdiff_t stride, M m) const {  // as F::store_rows
-#if SCANRAST_PASS_AVX512VL
         _mm_mask_storeu_epi32(p, __mmask8(m.m & 15u), _mm512_castsi512_si128(v));
         _mm_mask_storeu_epi32(row_address(p, stride, 1), __mmask8(m.m >> 4 & 15u), _mm512_extracti32x4_epi32(v, 1));
         _mm_mask_storeu_epi32(row_address(p, stride, 2), __mmask8(m.m >> 8 & 15u), _mm512_extracti32x4_epi32(v, 2));
         _mm_mask_storeu_epi32(row_address(p, stride, 3), __mmask8(m.m >> 12), _mm512_extracti32x4_epi32(v, 3));
-#else
-        _mm512_mask_i32scatter_epi32(p, m.m, F::row_offsets(stride), v, 4);
-#endif
     }
     static I ramp() { return {_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15)}; }
     // Lanes base[index[i]].
@@ -141,18 +123,10 @@ inline F as_float(I a) { return {_mm512_castsi512_ps(a.v)}; }
 // RGBA8 pixels (r | g << 8 | b << 16 | 255 << 24) from int lanes, each
 // channel saturated to [0, 255].
 SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
-#if SCANRAST_PASS_AVX512BW
     // Within each 128-bit lane: bytes r0-3 b0-3 g0-3 a0-3, then reordered by pixel.
     const __m512i rb = _mm512_packs_epi32(r.v, b.v), ga = _mm512_packs_epi32(g.v, _mm512_set1_epi32(255));
     const __m512i order = _mm512_broadcast_i32x4(_mm_setr_epi8(0, 8, 4, 12, 1, 9, 5, 13, 2, 10, 6, 14, 3, 11, 7, 15));
     return {_mm512_shuffle_epi8(_mm512_packus_epi16(rb, ga), order)};
-#else
-    const __m512i lo = _mm512_setzero_si512(), hi = _mm512_set1_epi32(255);
-    const auto sat = [&](__m512i c) { return _mm512_min_epi32(_mm512_max_epi32(c, lo), hi); };
-    return {_mm512_or_si512(
-        _mm512_or_si512(sat(r.v), _mm512_slli_epi32(sat(g.v), 8)),
-        _mm512_or_si512(_mm512_slli_epi32(sat(b.v), 16), _mm512_set1_epi32(std::int32_t(0xff000000u))))};
-#endif
 }
 // `width` records of eight 32-bit values, two per vector: pairs[p] holds
 // lanes 2 p and 2 p + 1 of rows[0..7]. Per 128-bit lane, unpacks and

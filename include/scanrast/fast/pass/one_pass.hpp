@@ -4,9 +4,6 @@
 // compiler's flags do not already give the pass's instruction set. The
 // pass's macros are undefined at the end. No include guard.
 
-#define SCANRAST_PASS_AVX512VL SCANRAST_PASS_AVX512
-#define SCANRAST_PASS_AVX512BW SCANRAST_PASS_AVX512
-#define SCANRAST_PASS_AVX512CD SCANRAST_PASS_AVX512
 #define SCANRAST_PRAGMA_TEXT(x) _Pragma(#x)
 #define SCANRAST_PRAGMA(x) SCANRAST_PRAGMA_TEXT(x)
 #if defined(SCANRAST_PASS_TARGET)
@@ -44,9 +41,6 @@ SCANRAST_PRAGMA(GCC pop_options)
 #undef SCANRAST_PASS_NS
 #undef SCANRAST_PASS_TARGET
 #undef SCANRAST_PASS_AVX512
-#undef SCANRAST_PASS_AVX512VL
-#undef SCANRAST_PASS_AVX512BW
-#undef SCANRAST_PASS_AVX512CD
 #undef SCANRAST_PASS_ATTR
 #undef SCANRAST_PASS_REGION
 #undef SCANRAST_PRAGMA
