@@ -1,6 +1,8 @@
 # What the machine that configures the build runs, from /proc/cpuinfo (Linux,
 # x86-64): scanrast's own targets leave out the SIMD passes it cannot run,
 # and build the lane tests for those it can. Elsewhere: none.
+# Each width's features are also in include/scanrast/fast/targets.hpp
+# (cpu_runs, pass_requirement), for run time: keep the two in step.
 function(_scanrast_cpu_has out_var)
   set(result FALSE)
   if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND EXISTS /proc/cpuinfo)

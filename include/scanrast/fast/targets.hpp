@@ -149,7 +149,8 @@ namespace scanrast::fast {
 // Whether this CPU (and its operating system, which must save the wider
 // registers) runs the pass of `width`. __builtin_cpu_supports reads CPUID
 // and XGETBV: it reports AVX and AVX-512 features only where the OS
-// enables their registers.
+// enables their registers. cmake/scanrastCpuFeatures.cmake lists the same
+// features by /proc/cpuinfo's names, for configure time: keep the two in step.
 inline bool cpu_runs(int width) noexcept {
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
     __builtin_cpu_init();  // may run before static constructors
