@@ -46,45 +46,48 @@ Size parse_size(const std::string& s) {
     return size;
 }
 
-scanrast::LightingModel parse_lighting(const std::string& s) {
-    if (s == "phong") return scanrast::LightingModel::phong;
-    if (s == "opengl") return scanrast::LightingModel::opengl;
-    throw scanrast::error("--lighting must be phong or opengl, not '" + s + "'");
-}
+// One value of an option that takes a name: the name, its value, and for a
+// name that is known but not drawn yet, why (the error says so instead).
+template <class T> struct Choice {
+    const char* name;
+    T value;
+    const char* refused = nullptr;
+};
 
-scanrast::Shading parse_shading(const std::string& s) {
-    if (s == "flat") return scanrast::Shading::flat;
-    if (s == "gouraud") return scanrast::Shading::gouraud;
-    if (s == "phong") return scanrast::Shading::phong;
-    throw scanrast::error("--shading must be flat, gouraud or phong, not '" + s + "'");
-}
-
-scanrast::Path parse_path(const std::string& s) {
-    if (s == "fast") return scanrast::Path::fast;
-    if (s == "reference") return scanrast::Path::reference;
-    throw scanrast::error("--path must be reference or fast, not '" + s + "'");
-}
+constexpr Choice<scanrast::LightingModel> lightings[] = {{"phong", scanrast::LightingModel::phong},
+                                                         {"opengl", scanrast::LightingModel::opengl}};
+constexpr Choice<scanrast::Shading> shadings[] = {
+    {"flat", scanrast::Shading::flat}, {"gouraud", scanrast::Shading::gouraud}, {"phong", scanrast::Shading::phong}};
+constexpr Choice<scanrast::Path> paths[] = {{"reference", scanrast::Path::reference}, {"fast", scanrast::Path::fast}};
 
 // The llvmpipe reference program's raw-mode options, with its meanings.
-scanrast::RawFormat parse_raw_format(const std::string& s) {
-    if (s == "xyzwrgb") return scanrast::RawFormat::xyzwrgb;
-    if (s == "xyzwrgba") return scanrast::RawFormat::xyzwrgba;
-    if (s == "xyzwrgbauv")
-        throw scanrast::error("--format xyzwrgbauv needs textures, which scanrast does not draw yet");
-    throw scanrast::error("--format must be xyzwrgb, xyzwrgba or xyzwrgbauv, not '" + s + "'");
+constexpr Choice<scanrast::RawFormat> raw_formats[] = {
+    {"xyzwrgb", scanrast::RawFormat::xyzwrgb},
+    {"xyzwrgba", scanrast::RawFormat::xyzwrgba},
+    {"xyzwrgbauv", {}, "needs textures, which scanrast does not draw yet"}};
+constexpr Choice<scanrast::BlendMode> blends[] = {
+    {"none", scanrast::BlendMode::none}, {"alpha", scanrast::BlendMode::alpha}, {"add", scanrast::BlendMode::additive}};
+constexpr Choice<bool> on_off[] = {{"on", true}, {"off", false}};
+
+// The value named `s`; else "OPTION must be A, B or C, not 'S'".
+template <class T, std::size_t N>
+T parse_choice(const std::string& option, const Choice<T> (&choices)[N], const std::string& s) {
+    for (const Choice<T>& c : choices) {
+        if (s != c.name) continue;
+        if (c.refused) throw scanrast::error(option + " " + s + " " + c.refused);
+        return c.value;
+    }
+    std::string names;
+    for (std::size_t i = 0; i < N; ++i)
+        names += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string(choices[i].name);
+    throw scanrast::error(option + " must be " + names + ", not '" + s + "'");
 }
 
-scanrast::BlendMode parse_blend(const std::string& s) {
-    if (s == "none") return scanrast::BlendMode::none;
-    if (s == "alpha") return scanrast::BlendMode::alpha;
-    if (s == "add") return scanrast::BlendMode::additive;
-    throw scanrast::error("--blend must be none, alpha or add, not '" + s + "'");
-}
-
-bool parse_on_off(const std::string& option, const std::string& s) {
-    if (s == "on") return true;
-    if (s == "off") return false;
-    throw scanrast::error(option + " must be on or off, not '" + s + "'");
+// The name of `value`, as parse_choice reads it.
+template <class T, std::size_t N> const char* choice_name(const Choice<T> (&choices)[N], T value) {
+    for (const Choice<T>& c : choices)
+        if (!c.refused && c.value == value) return c.name;
+    return "?";
 }
 
 // "R,G,B,A": four numbers in [0, 1].
@@ -126,13 +129,10 @@ void run_bench(const std::vector<std::string>& names, int frames, int threads, s
     // Which of the fast path's compiled variants runs (stdout keeps the reference program's lines).
     std::string runnable;
     for (const int w : scanrast::available_simd_widths()) runnable += (runnable.empty() ? "" : " ") + std::to_string(w);
-    const char* shading_name = shading == scanrast::Shading::flat      ? "flat"
-                               : shading == scanrast::Shading::gouraud ? "gouraud"
-                                                                       : "phong";
     std::fprintf(stderr,
                  "scanrast bench: simd=%s width=%d shading=%s (this CPU and build run widths %s; "
                  "SCANRAST_SIMD_WIDTH chooses)\n",
-                 renderer.simd_name(), renderer.simd_width(), shading_name, runnable.c_str());
+                 renderer.simd_name(), renderer.simd_width(), choice_name(shadings, shading), runnable.c_str());
     for (const std::string& name : names) {
         const scanrast::Scene s = scanrast::make_scene(name);
         scanrast::Framebuffer fb(s.width, s.height);
@@ -229,25 +229,25 @@ int main(int argc, char** argv) {
 
     try {
         if (*scene) {
-            const scanrast::LightingModel model = parse_lighting(lighting);
+            const scanrast::LightingModel model = parse_choice("--lighting", lightings, lighting);
             const scanrast::Scene s = scanrast::make_scene(scene_name);
             const Size fb_size = size.empty() ? Size{s.width, s.height} : parse_size(size);
             scanrast::Framebuffer fb(fb_size.width, fb_size.height);
             scanrast::Options options;
-            options.path = parse_path(path);
+            options.path = parse_choice("--path", paths, path);
             options.threads = threads;
             if (threads < 0) throw scanrast::error("--threads must be >= 0");
             const scanrast::Stats stats = scanrast::render(s, fb, model, options);
             scanrast::write_image(out_file, fb);
             print_stats(out_file, fb.width(), fb.height(), stats);
         } else if (*raw) {
-            const scanrast::RawFormat format = parse_raw_format(raw_format);
+            const scanrast::RawFormat format = parse_choice("--format", raw_formats, raw_format);
             scanrast::RawOptions options;
-            options.blend = parse_blend(raw_blend);
-            options.depth_test = parse_on_off("--depth-test", raw_depth_test);
-            options.depth_write = parse_on_off("--depth-write", raw_depth_write);
+            options.blend = parse_choice("--blend", blends, raw_blend);
+            options.depth_test = parse_choice("--depth-test", on_off, raw_depth_test);
+            options.depth_write = parse_choice("--depth-write", on_off, raw_depth_write);
             options.clear = parse_clear(raw_clear);
-            options.path = parse_path(raw_path);
+            options.path = parse_choice("--path", paths, raw_path);
             options.threads = threads;
             if (threads < 0) throw scanrast::error("--threads must be >= 0");
             const scanrast::RawTriangles tris = scanrast::read_raw_triangles(raw_in, format);
@@ -262,8 +262,9 @@ int main(int argc, char** argv) {
             std::vector<std::string> names = bench_scenes;
             if (names.empty()) names.assign(scanrast::scene_names.begin(), scanrast::scene_names.end());
             for (const std::string& n : names) scanrast::make_scene(n);  // unknown names fail before any timing
-            const scanrast::Shading sh = parse_shading(shading);
-            run_bench(names, frames, threads, parse_path(path), parse_lighting(lighting), sh);
+            const scanrast::Shading sh = parse_choice("--shading", shadings, shading);
+            run_bench(names, frames, threads, parse_choice("--path", paths, path),
+                      parse_choice("--lighting", lightings, lighting), sh);
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s\n", e.what());
