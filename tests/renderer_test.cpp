@@ -330,3 +330,61 @@ TEST_CASE("per-pixel Phong in lanes matches the reference's per-fragment lightin
         }
     }
 }
+
+TEST_CASE("per-pixel Phong lights each pixel's last passing fragment: layers, exact depth ties, a clipped polygon") {
+    // The fast path records which triangle each pixel shows and lights it
+    // once (fast/raster.hpp, DeferredPixels). Quads facing the eye at a few
+    // depths, each twice at exactly the same depth with another normal (so
+    // which one wins a tie shows in the colour), one large and one cut into
+    // small triangles, and between them a triangle through the near plane
+    // (clipped: drawn from the chunk's pool of clipped triangles, in
+    // submission order as the others).
+    scanrast::Mesh m;
+    const auto quad = [&](float z, float half, int cells, glm::vec3 normal) {
+        const std::uint32_t base = std::uint32_t(m.positions.size());
+        for (int j = 0; j <= cells; ++j)
+            for (int i = 0; i <= cells; ++i) {
+                const float u = float(i) / float(cells), v = float(j) / float(cells);
+                m.positions.push_back({half * (2.0f * u - 1.0f), half * (2.0f * v - 1.0f), z});
+                m.normals.push_back(normal + glm::vec3(0.3f * u, 0.2f * v, 0.0f));
+            }
+        for (int j = 0; j < cells; ++j)
+            for (int i = 0; i < cells; ++i) {
+                const std::uint32_t a = base + std::uint32_t(j * (cells + 1) + i), b = a + std::uint32_t(cells + 1);
+                m.indices.insert(m.indices.end(), {a, a + 1, b + 1, a, b + 1, b});
+            }
+    };
+    quad(-3.0f, 2.0f, 1, {0.0f, 0.0f, 1.0f});
+    quad(-3.0f, 2.0f, 1, {0.6f, 0.0f, 0.8f});  // ties the one before at every pixel
+    {                                          // through the near plane
+        const std::uint32_t base = std::uint32_t(m.positions.size());
+        m.positions.insert(m.positions.end(), {{-1.0f, -1.0f, -0.1f}, {1.5f, -0.5f, -4.0f}, {0.0f, 1.5f, -4.0f}});
+        m.normals.insert(m.normals.end(), 3, {0.0f, 0.3f, 1.0f});
+        m.indices.insert(m.indices.end(), {base, base + 1, base + 2});
+    }
+    quad(-2.0f, 0.8f, 12, {0.0f, -0.5f, 1.0f});
+    quad(-2.0f, 0.8f, 12, {-0.5f, 0.0f, 1.0f});  // ties the one before
+    quad(-2.5f, 1.5f, 1, {0.2f, 0.2f, 1.0f});    // behind the small quads: fails the depth test there
+    scanrast::Pipeline p;
+    p.projection = glm::perspective(glm::radians(60.0f), 4.0f / 3.0f, 0.5f, 10.0f);
+    p.lights = {scanrast::point_light({1.0f, 2.0f, 1.0f}, {1.0f, 1.0f, 1.0f})};
+    p.material.shininess = 40.0f;
+    p.options.shading = scanrast::Shading::phong;
+    for (const scanrast::LightingModel model : {scanrast::LightingModel::opengl, scanrast::LightingModel::phong}) {
+        CAPTURE(int(model));
+        p.lighting_model = model;
+        Framebuffer images[2]{Framebuffer(160, 120), Framebuffer(160, 120)};
+        int k = 0;
+        for (const scanrast::DepthFunc f : {scanrast::DepthFunc::less, scanrast::DepthFunc::lequal}) {
+            CAPTURE(int(f));
+            p.options.depth_func = f;
+            for (const int threads : {1, 2}) {
+                p.options.threads = threads;
+                const scanrast::Stats rs = check_fast_matches_reference(m, p, 160, 120, 1.0f, &images[k]);
+                CHECK(rs.clipped > 0);
+            }
+            ++k;
+        }
+        CHECK_FALSE(same_pixels(images[0], images[1]));  // the ties went the other way
+    }
+}

@@ -25,6 +25,13 @@ inline void prefetch(const void* p) noexcept {
 #endif
 }
 
+// This thread's DeferredPixels: one band at a time (draw_band lights and
+// empties it before it returns), kept for the next band and frame.
+inline DeferredPixels& thread_deferred_pixels() {
+    thread_local DeferredPixels d;
+    return d;
+}
+
 // A folded clipped polygon into the rows of one band, as the reference draws it.
 inline void rasterize_folded(const FoldedPolygon& f, const FastDraw& d, const BandTarget& bt, ShadeCounts& counts) {
     FragmentCounts n;

@@ -2,18 +2,107 @@
 // to one band, drawn into the band's rows in submission order. Runs of
 // tiny triangles go to the group rasterizer (AVX-512), tiny ones alone to
 // rasterize_tiny, the rest through the band rasterizer; folded clipped
-// polygons as the reference draws them.
+// polygons as the reference draws them. Lit per pixel, visibility first:
+// the rasterizers record each pixel's last passing fragment
+// (DeferredPixels), then shade_deferred lights each pixel once.
 // No include guard: compiled once per pass (see fast/foreach_pass.hpp).
 #if !defined(SCANRAST_PASS_WIDTH)
 #error "fast/pass/ headers are compiled through fast/foreach_pass.hpp"
 #endif
 
 namespace scanrast::fast::SCANRAST_PASS_NS {
+// Per-pixel Phong, second half: lights the pixels `d` holds (record_lanes)
+// and empties it. Per vector of a row, each triangle its pixels show gives
+// its lanes the eye-space position and normal (perspective-correct: the
+// numerators over q); the normal is made unit, then the lighting equations
+// of lighting.hpp are evaluated for `lit_together` vectors at once
+// (illuminate<K>: their dependency chains, hundreds of cycles deep,
+// overlap). Lanes of no pixel take the values of the vector's first
+// triangle: a pixel's colour depends on the image only, never on what the
+// thread drew before.
+inline constexpr std::size_t lit_together = 2;
+
+inline void shade_deferred(DeferredPixels& d, const VertexUniforms& u, const BandTarget& bt, bool perspective) {
+    using simd::F;
+    using simd::I;
+    using simd::M;
+    constexpr int N = simd::width;
+    constexpr std::size_t K = lit_together;
+    struct Vector {
+        lanes::V3 pos, nrm;
+        std::uint32_t* colour;
+        M pixels;
+        bool whole;
+    };
+    Vector v[K];
+    std::size_t n = 0;
+    const auto light = [&] {
+        lanes::V3 pos[K], nrm[K], c[K];
+        SCANRAST_UNROLL
+        for (std::size_t j = 0; j < K; ++j) {
+            const Vector& w = v[j < n ? j : 0];  // a short batch repeats its first vector
+            pos[j] = w.pos, nrm[j] = w.nrm;
+        }
+        lanes::unit_or_zero(nrm);
+        lanes::illuminate<K>(u, pos, nrm, c);
+        for (std::size_t j = 0; j < n; ++j)
+            store_lanes(v[j].colour, rgba8_lanes(c[j].x, c[j].y, c[j].z), v[j].pixels, v[j].whole);
+        n = 0;
+    };
+    const I none = I::set1(-1);
+    for (int row = 0; row < bt.clip.y1 - bt.clip.y0; ++row) {
+        const std::size_t r = std::size_t(row);
+        if (d.lo[r] >= d.hi[r]) continue;
+        const int py = bt.clip.y0 + row;
+        std::int32_t* ids = d.row_ids(row);
+        std::uint32_t* colour = bt.colour + std::size_t(memory_row(bt.height, py)) * std::size_t(bt.width);
+        for (int x = d.lo[r] / N * N; x < d.hi[r]; x += N) {
+            const I id = I::load(ids + x);
+            const M pixels = id >= I::set1(0);
+            std::uint32_t left = pixels.bits();
+            if (!left) continue;
+            none.store(ids + x);
+            alignas(64) std::int32_t lane_id[N];
+            id.store(lane_id);
+            F num[DeferredTriangle::planes];
+            for (bool first = true; left; first = false) {
+                // The lanes of the triangle of the lowest lane left.
+                const std::int32_t t = lane_id[std::countr_zero(left)];
+                const I ti = I::set1(t);
+                const M mine = (id >= ti) & (ti >= id);
+                left &= ~mine.bits();
+                const DeferredTriangle& tri = d.triangles[std::size_t(t)];
+                const F dx = F::ramp() + F::set1(float(x - tri.x)), dy = F::set1(float(py - tri.y));
+                SCANRAST_UNROLL
+                for (int k = 0; k < DeferredTriangle::planes; ++k) {
+                    const F a = simd::fmadd(dy, F::set1(tri.step_y[k]),
+                                            simd::fmadd(dx, F::set1(tri.step_x[k]), F::set1(tri.at[k])));
+                    num[k] = first ? a : simd::select(mine, a, num[k]);
+                }
+            }
+            const F inv_q = perspective ? simd::rcp(num[0]) : F::set1(1.0f);
+            Vector& w = v[n++];
+            w.pos = {num[1] * inv_q, num[2] * inv_q, num[3] * inv_q};
+            w.nrm = {num[4] * inv_q, num[5] * inv_q, num[6] * inv_q};
+            w.colour = colour + x, w.pixels = pixels, w.whole = blend_whole_vectors && x + N <= bt.width;
+            if (n == K) light();
+        }
+        d.lo[r] = int(d.stride), d.hi[r] = 0;
+    }
+    if (n) light();
+    d.triangles.clear();
+}
+
 // The triangles of chunk `ch` binned to band `band`, into `bt` (the band's
 // rows within the draw's scissor), in submission order.
 inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt, ShadeCounts& counts) {
     const FastDraw& draw = *ch.draw;
-    const VertexUniforms* lit = draw.uniforms.per_pixel ? &draw.uniforms : nullptr;
+    const bool lit = draw.uniforms.per_pixel, perspective = draw.raster.interpolation == Interpolation::perspective;
+    DeferredPixels* deferred = nullptr;
+    if (lit) {
+        deferred = &thread_deferred_pixels();
+        deferred->prepare(bt.clip.y1 - bt.clip.y0, bt.width);
+    }
     // In locals: the pixel stores below could otherwise be taken to change them.
     const std::uint32_t* bin = ch.bins[band].data();
     const std::size_t bin_size = ch.bins[band].size();
@@ -62,6 +151,7 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
         const TriRecord rec = binned(ch, indices, bin[i]);
         const std::uint32_t kind = rec.flags & 3u;
         if (kind == record_folded) {
+            if (deferred) shade_deferred(*deferred, draw.uniforms, bt, perspective);  // drawn before it, lit before it
             rasterize_folded(ch.folds[rec.v[0]], draw, bt, counts);
             continue;
         }
@@ -85,10 +175,11 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
                 for (int q = 0; q < 6; ++q) t.eye[q][k] = a[q];
             }
         }
-        const ShadeCounts n = rasterize_band(t, draw.raster, provoking, bt, lit);
+        const ShadeCounts n = rasterize_band(t, draw.raster, provoking, bt, deferred);
         counts.fragments += n.fragments;
         counts.passed += n.passed;
     }
+    if (deferred) shade_deferred(*deferred, draw.uniforms, bt, perspective);
 }
 
 }  // namespace scanrast::fast::SCANRAST_PASS_NS

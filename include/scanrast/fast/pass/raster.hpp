@@ -88,35 +88,31 @@ SCANRAST_LANE_INLINE Plane<simd::F> broadcast(const Plane<float>& p) {
 }
 
 // Per-triangle constants of the span loop, broadcast to lanes: the planes
-// of z, q (1/w, or 1 for screen-linear interpolation) and colour, then, for
-// per-pixel shading only, the numerator planes of the eye-space position
-// and normal.
-inline constexpr int plane_count = 11;
+// of z, q (1/w, or 1 for screen-linear interpolation) and colour; lit per
+// pixel, where its fragments are recorded and as which triangle.
+inline constexpr int plane_count = 5;
 
 struct LanePlanes {
     Plane<simd::F> plane[plane_count];
     simd::F flat[3];
     bool perspective, flat_shaded;
-    const VertexUniforms* lit;  // per-pixel shading: the lights and material, else null
+    DeferredPixels* deferred;  // per-pixel shading: where fragments are recorded, else null
+    std::int32_t id;           // the triangle's index in deferred->triangles
 
     SCANRAST_LANE_INLINE LanePlanes(const FastTriangle& t, const RasterState& s, const float provoking[3],
-                                    const VertexUniforms* lighting)
+                                    DeferredPixels* deferred_pixels = nullptr, std::int32_t deferred_id = -1)
         : perspective(s.interpolation == Interpolation::perspective),
           flat_shaded(s.shading == Shading::flat),
-          lit(lighting) {
+          deferred(deferred_pixels),
+          id(deferred_id) {
         float q[3];
         SCANRAST_UNROLL
         for (int i = 0; i < 3; ++i) q[i] = perspective ? t.inv_w[i] : 1.0f;
         const ColourPlanes<float> c = colour_planes(t.z, q, t.r, t.g, t.b, perspective);
         plane[0] = broadcast(c.z), plane[1] = broadcast(c.q);
-        if (flat_shaded) {
-            SCANRAST_UNROLL
-            for (int k = 0; k < 3; ++k) flat[k] = simd::F::set1(provoking[k]);
-        } else {
-            plane[2] = broadcast(c.r), plane[3] = broadcast(c.g), plane[4] = broadcast(c.b);
-        }
-        if (lit) SCANRAST_UNROLL
-        for (int k = 0; k < 6; ++k) plane[5 + k] = broadcast(numerator_plane(t.eye[k], q));
+        SCANRAST_UNROLL
+        for (int k = 0; k < 3; ++k) flat[k] = simd::F::set1(provoking[k]);
+        if (!flat_shaded) plane[2] = broadcast(c.r), plane[3] = broadcast(c.g), plane[4] = broadcast(c.b);
     }
 };
 
@@ -127,22 +123,14 @@ SCANRAST_LANE_INLINE simd::I rgba8_lanes(simd::F r, simd::F g, simd::F b) {
     return simd::pack_rgba8(simd::round_to_int(r * k), simd::round_to_int(g * k), simd::round_to_int(b * k));
 }
 
-// The colour of lanes at barycentrics l1, l2, packed to RGBA8.
+// The colour of lanes at barycentrics l1, l2, packed to RGBA8 (not lit
+// per pixel: see record_lanes).
 SCANRAST_LANE_INLINE simd::I colour_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
     using simd::F;
     using simd::I;
     const auto attr = [&](int a) { return plane_at(p.plane[a], l1, l2); };
     F r, g, b;
-    if (p.lit) {
-        // Per-pixel Phong: the eye-space position and normal interpolated
-        // (perspective-correct as the colour), the normal renormalised, the
-        // lighting equations evaluated per fragment.
-        const F inv_q = p.perspective ? simd::rcp(attr(1)) : F::set1(1.0f);
-        const lanes::V3 pos{attr(5) * inv_q, attr(6) * inv_q, attr(7) * inv_q};
-        const lanes::V3 nrm = lanes::unit_or_zero({attr(8) * inv_q, attr(9) * inv_q, attr(10) * inv_q});
-        const lanes::V3 c = lanes::illuminate(*p.lit, pos, nrm);
-        r = c.x, g = c.y, b = c.z;
-    } else if (p.flat_shaded) {
+    if (p.flat_shaded) {
         r = p.flat[0], g = p.flat[1], b = p.flat[2];
     } else {
         r = attr(2), g = attr(3), b = attr(4);
@@ -152,6 +140,16 @@ SCANRAST_LANE_INLINE simd::I colour_lanes(const LanePlanes& p, simd::F l1, simd:
         }
     }
     return rgba8_lanes(r, g, b);
+}
+
+// Per-pixel Phong, first half: the triangle p.id is what the pixels `pass`
+// from x of window row `py` show (see DeferredPixels); shade_deferred
+// (band.hpp) lights them.
+SCANRAST_LANE_INLINE void record_lanes(const LanePlanes& p, const BandTarget& bt, int x, int py, simd::M pass) {
+    using simd::I;
+    std::int32_t* at = p.deferred->row_ids(py - bt.clip.y0) + x;  // padded rows: a whole vector always fits
+    const I id = I::set1(p.id);
+    (pass.all() ? id : simd::as_int(simd::select(pass, simd::as_float(id), simd::as_float(I::load(at))))).store(at);
 }
 
 SCANRAST_LANE_INLINE simd::F depth_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
@@ -215,11 +213,10 @@ SCANRAST_LANE_INLINE simd::I tile_coverage(const LaneEdges& e, simd::I w, simd::
     return masks;
 }
 
-// Shades the lanes whose first pixel is x of row `row` (memory row), side
-// by side, given coverage `cover` and barycentrics l1, l2.
-// Masked moves of a lane vector of a row. `whole`: every lane lies in the row
-// (the inside of a span), so with AVX2 the vector is read and written whole,
-// a masked store becoming a blend with what is there and a plain store:
+// Masked moves of a lane vector of a row. `whole`: every lane lies in the
+// row (any vector that ends within it), so with AVX2 the vector is read and
+// written whole, a masked store becoming a blend with what is there and a
+// plain store:
 // AVX2's masked stores (vmaskmov) take tens of cycles on AMD's cores (fill
 // ran 2.3x faster). AVX-512's masked stores are as fast as plain ones; SSE2's
 // (fast/lanes.hpp) already store a whole vector whole, and gained nothing.
@@ -241,15 +238,21 @@ SCANRAST_LANE_INLINE void store_lanes(std::uint32_t* p, simd::I v, simd::M m, bo
     (m.all() ? v : simd::as_int(simd::select(m, simd::as_float(v), simd::as_float(simd::I::load(q))))).store(q);
 }
 
+// Shades the lanes whose first pixel is x of window row py, side by side,
+// given coverage `cover` and barycentrics l1, l2 (lit per pixel: records
+// them, see record_lanes).
 template <DepthFunc Func>
-SCANRAST_LANE_INLINE void shade_lanes(const BandTarget& bt, const LanePlanes& p, const RasterState& s, int x, int row,
+SCANRAST_LANE_INLINE void shade_lanes(const BandTarget& bt, const LanePlanes& p, const RasterState& s, int x, int py,
                                       simd::M cover, simd::F l1, simd::F l2, ShadeCounts& counts) {
     using simd::F;
     using simd::M;
+    const int row = memory_row(bt.height, py);
     const std::size_t at = std::size_t(row) * std::size_t(bt.width) + std::size_t(x);
     const F z = depth_lanes(p, l1, l2);
     counts.fragments += unsigned(std::popcount(cover.bits()));
-    const bool whole = blend_whole_vectors && cover.all();
+    // Whole where the vector lies within the row, covered or not: the
+    // pixels it does not cover are this band's, rewritten as they are.
+    const bool whole = blend_whole_vectors && x + simd::width <= bt.width;
     M pass = cover;
     if (s.depth_test) {
         const F stored = load_lanes(bt.depth + at, cover, whole);
@@ -258,7 +261,10 @@ SCANRAST_LANE_INLINE void shade_lanes(const BandTarget& bt, const LanePlanes& p,
         if (s.depth_write) store_lanes(bt.depth + at, z, pass, whole, stored);
     }
     counts.passed += unsigned(std::popcount(pass.bits()));
-    store_lanes(bt.colour + at, colour_lanes(p, l1, l2), pass, whole);
+    if (p.deferred)
+        record_lanes(p, bt, x, py, pass);
+    else
+        store_lanes(bt.colour + at, colour_lanes(p, l1, l2), pass, whole);
 }
 
 // One tile of rasterize_tiny: pixels x.. x + tile_width - 1 of rows y..
@@ -448,9 +454,18 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
     });
 }
 
+// Lit per pixel: t's planes into deferred->triangles; returns its index
+// there. Else -1.
+SCANRAST_LANE_INLINE std::int32_t record_deferred(const FastTriangle& t, const EdgeFunction (&e)[3], std::int64_t area,
+                                                  const RasterState& s, DeferredPixels* deferred) {
+    if (!deferred) return -1;
+    deferred->triangles.push_back(deferred_triangle(t, e, area, s.interpolation == Interpolation::perspective));
+    return std::int32_t(deferred->triangles.size() - 1);
+}
+
 template <DepthFunc Func>
 ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, const float provoking[3],
-                                const BandTarget& bt, const VertexUniforms* lit) {
+                                const BandTarget& bt, DeferredPixels* deferred) {
     using simd::F;
     using simd::I;
     using simd::M;
@@ -491,10 +506,11 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
             lane_x[i] = I::ramp() * I::set1(step_x[i]);
             vector_x[i] = I::set1(step_x[i] * N);
         }
-        const LanePlanes planes(t, s, provoking, lit);
+        const LanePlanes planes(t, s, provoking, deferred, record_deferred(t, e, area, s, deferred));
         const F inv_area = F::set1(float(1.0 / double(area)));
         for (int py = box.y0; py < box.y1; ++py) {
             const std::int32_t dy = py - box.y0;
+            if (deferred) deferred->touch(py - bt.clip.y0, box.x0, box.x1);
             I e0 = I::set1(row0[0] + step_y[0] * dy) + lane_x[0];
             I e1 = I::set1(row0[1] + step_y[1] * dy) + lane_x[1];
             I e2 = I::set1(row0[2] + step_y[2] * dy) + lane_x[2];
@@ -505,29 +521,28 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
                 // Undo the bias for the barycentrics: E = (E + bias) - bias.
                 const F l1 = simd::to_float(e1 - I::set1(std::int32_t(e[1].bias))) * inv_area;
                 const F l2 = simd::to_float(e2 - I::set1(std::int32_t(e[2].bias))) * inv_area;
-                shade_lanes<Func>(bt, planes, s, x, memory_row(bt.height, py), cover, l1, l2, counts);
+                shade_lanes<Func>(bt, planes, s, x, py, cover, l1, l2, counts);
             }
         }
         return counts;
     }
     // Large: the exact span per row, then lanes along it.
-    if (!lit) {
+    if (!deferred) {
         shade_spans<Func>(t, e, area, box, s, provoking, bt, counts);
         return counts;
     }
-    const LanePlanes p(t, s, provoking, lit);
+    const LanePlanes p(t, s, provoking, deferred, record_deferred(t, e, area, s, deferred));
     const double inv_area = 1.0 / double(area);
     const F step1 = F::set1(float(double(e[1].a) * inv_area)), step2 = F::set1(float(double(e[2].a) * inv_area));
     for_each_span(span_setup(e, box), [&](const Span& span) {
         const int py = span.y;
-        const int row = memory_row(bt.height, py);
+        deferred->touch(py - bt.clip.y0, span.x0, span.x1);
         const F l1_0 = F::set1(float(double(e[1](span.x0, py)) * inv_area));
         const F l2_0 = F::set1(float(double(e[2](span.x0, py)) * inv_area));
         for (int x = span.x0; x < span.x1; x += N) {
             const F k = F::ramp() + F::set1(float(x - span.x0));
             const M cover = M::first(span.x1 - x);
-            shade_lanes<Func>(bt, p, s, x, row, cover, simd::fmadd(k, step1, l1_0), simd::fmadd(k, step2, l2_0),
-                              counts);
+            shade_lanes<Func>(bt, p, s, x, py, cover, simd::fmadd(k, step1, l1_0), simd::fmadd(k, step2, l2_0), counts);
         }
     });
     return counts;
@@ -550,10 +565,11 @@ inline bool rasterize_tiny(const PackedVertex& v0, const PackedVertex& v1, const
         s, [&](auto func) { return rasterize_tiny<decltype(func)::value>(v0, v1, v2, s, provoking, bt, counts); });
 }
 
+// `deferred`: per-pixel shading, the fragments recorded there (record_lanes), else null.
 inline ShadeCounts rasterize_band(const FastTriangle& t, const RasterState& s, const float provoking[3],
-                                  const BandTarget& bt, const VertexUniforms* lit) {
+                                  const BandTarget& bt, DeferredPixels* deferred) {
     return with_depth_func(
-        s, [&](auto func) { return rasterize_band_impl<decltype(func)::value>(t, s, provoking, bt, lit); });
+        s, [&](auto func) { return rasterize_band_impl<decltype(func)::value>(t, s, provoking, bt, deferred); });
 }
 
 }  // namespace scanrast::fast::SCANRAST_PASS_NS
