@@ -98,14 +98,15 @@ struct DeferredPixels {
 
     // Room for `band_rows` rows of `width` pixels; rows are left empty.
     void prepare(int band_rows, int width) {
-        // A vector may start at any pixel of a row: max_lanes of padding.
-        const std::size_t s = (std::size_t(width) + 2 * max_lanes - 1) / max_lanes * max_lanes;
+        // A vector may start up to max_lanes - 1 pixels before a row (a
+        // span's first vector, aligned in memory) or at its last pixel.
+        const std::size_t s = (std::size_t(width) + 3 * max_lanes - 1) / max_lanes * max_lanes;
         if (band_rows <= rows && s <= stride) return;
         rows = std::max(rows, band_rows), stride = std::max(stride, s);
         id.assign(std::size_t(rows) * stride, -1);
         lo.assign(std::size_t(rows), int(stride)), hi.assign(std::size_t(rows), 0);
     }
-    std::int32_t* row_ids(int row) noexcept { return id.data() + std::size_t(row) * stride; }
+    std::int32_t* row_ids(int row) noexcept { return id.data() + std::size_t(row) * stride + max_lanes; }
     // Pixels [x0, x1) of `row` may get an id.
     void touch(int row, int x0, int x1) noexcept {
         lo[std::size_t(row)] = std::min(lo[std::size_t(row)], x0);

@@ -12,62 +12,57 @@
 
 namespace scanrast::fast::SCANRAST_PASS_NS {
 // Per-pixel Phong, second half: lights the pixels `d` holds (record_lanes)
-// and empties it. Per vector of a row, each triangle its pixels show gives
-// its lanes the eye-space position and normal (perspective-correct: the
-// numerators over q); the normal is made unit, then the lighting equations
-// of lighting.hpp are evaluated for `lit_together` vectors at once
-// (illuminate<K>: their dependency chains, hundreds of cycles deep,
-// overlap). Lanes of no pixel take the values of the vector's first
-// triangle: a pixel's colour depends on the image only, never on what the
-// thread drew before.
-inline constexpr std::size_t lit_together = 2;
+// and empties it, in two steps per run of vectors of a row. First each
+// vector's eye-space position and normal (perspective-correct: the
+// numerators over q), each triangle its pixels show giving its lanes. Then
+// the normal made unit and the lighting equations of lighting.hpp,
+// `lit_together` vectors per call (illuminate<K>: their dependency chains,
+// hundreds of cycles deep, overlap). Lanes of no pixel take the values of
+// the vector's first triangle: a pixel's colour depends on the image only,
+// never on what the thread drew before.
+inline constexpr std::size_t lit_together = 4;
 
 inline void shade_deferred(DeferredPixels& d, const VertexUniforms& u, const BandTarget& bt, bool perspective) {
     using simd::F;
     using simd::I;
     using simd::M;
     constexpr int N = simd::width;
-    constexpr std::size_t K = lit_together;
-    struct Vector {
-        lanes::V3 pos, nrm;
-        std::uint32_t* colour;
-        M pixels;
-        bool whole;
-    };
-    Vector v[K];
+    constexpr std::size_t K = lit_together, groups = 8;  // a run: up to groups x K vectors
+    lanes::V3 pos[groups][K], nrm[groups][K];
+    std::uint32_t* colour_at[groups * K];
+    M pixels_at[groups * K];
+    bool whole_at[groups * K];
     std::size_t n = 0;
     const auto light = [&] {
-        lanes::V3 pos[K], nrm[K], c[K];
-        SCANRAST_UNROLL
-        for (std::size_t j = 0; j < K; ++j) {
-            const Vector& w = v[j < n ? j : 0];  // a short batch repeats its first vector
-            pos[j] = w.pos, nrm[j] = w.nrm;
+        for (std::size_t j = n; j % K != 0; ++j)  // a short group repeats its first vector
+            pos[j / K][j % K] = pos[j / K][0], nrm[j / K][j % K] = nrm[j / K][0];
+        for (std::size_t g = 0; g * K < n; ++g) {
+            lanes::V3 c[K];
+            lanes::unit_or_zero(nrm[g]);
+            lanes::illuminate<K>(u, pos[g], nrm[g], c);
+            for (std::size_t j = 0; j < K && g * K + j < n; ++j)
+                store_lanes(colour_at[g * K + j], rgba8_lanes(c[j].x, c[j].y, c[j].z), pixels_at[g * K + j],
+                            whole_at[g * K + j]);
         }
-        lanes::unit_or_zero(nrm);
-        lanes::illuminate<K>(u, pos, nrm, c);
-        for (std::size_t j = 0; j < n; ++j)
-            store_lanes(v[j].colour, rgba8_lanes(c[j].x, c[j].y, c[j].z), v[j].pixels, v[j].whole);
         n = 0;
     };
-    const I none = I::set1(-1);
     for (int row = 0; row < bt.clip.y1 - bt.clip.y0; ++row) {
         const std::size_t r = std::size_t(row);
         if (d.lo[r] >= d.hi[r]) continue;
         const int py = bt.clip.y0 + row;
         std::int32_t* ids = d.row_ids(row);
         std::uint32_t* colour = bt.colour + std::size_t(memory_row(bt.height, py)) * std::size_t(bt.width);
-        for (int x = d.lo[r] / N * N; x < d.hi[r]; x += N) {
+        const int x0 = d.lo[r] / N * N, x1 = d.hi[r];
+        for (int x = x0; x < x1; x += N) {
             const I id = I::load(ids + x);
             const M pixels = id >= I::set1(0);
             std::uint32_t left = pixels.bits();
             if (!left) continue;
-            none.store(ids + x);
-            alignas(64) std::int32_t lane_id[N];
-            id.store(lane_id);
             F num[DeferredTriangle::planes];
             for (bool first = true; left; first = false) {
-                // The lanes of the triangle of the lowest lane left.
-                const std::int32_t t = lane_id[std::countr_zero(left)];
+                // The lanes of the triangle of the lowest lane left (read
+                // from memory, not from the vector: no store to forward).
+                const std::int32_t t = ids[x + std::countr_zero(left)];
                 const I ti = I::set1(t);
                 const M mine = (id >= ti) & (ti >= id);
                 left &= ~mine.bits();
@@ -81,12 +76,12 @@ inline void shade_deferred(DeferredPixels& d, const VertexUniforms& u, const Ban
                 }
             }
             const F inv_q = perspective ? simd::rcp(num[0]) : F::set1(1.0f);
-            Vector& w = v[n++];
-            w.pos = {num[1] * inv_q, num[2] * inv_q, num[3] * inv_q};
-            w.nrm = {num[4] * inv_q, num[5] * inv_q, num[6] * inv_q};
-            w.colour = colour + x, w.pixels = pixels, w.whole = blend_whole_vectors && x + N <= bt.width;
-            if (n == K) light();
+            pos[n / K][n % K] = {num[1] * inv_q, num[2] * inv_q, num[3] * inv_q};
+            nrm[n / K][n % K] = {num[4] * inv_q, num[5] * inv_q, num[6] * inv_q};
+            colour_at[n] = colour + x, pixels_at[n] = pixels, whole_at[n] = blend_whole_vectors && x + N <= bt.width;
+            if (++n == groups * K) light();
         }
+        std::fill(ids + x0, ids + x1, -1);
         d.lo[r] = int(d.stride), d.hi[r] = 0;
     }
     if (n) light();

@@ -112,7 +112,7 @@ struct LanePlanes {
         plane[0] = broadcast(c.z), plane[1] = broadcast(c.q);
         SCANRAST_UNROLL
         for (int k = 0; k < 3; ++k) flat[k] = simd::F::set1(provoking[k]);
-        if (!flat_shaded) plane[2] = broadcast(c.r), plane[3] = broadcast(c.g), plane[4] = broadcast(c.b);
+        if (!flat_shaded && !deferred) plane[2] = broadcast(c.r), plane[3] = broadcast(c.g), plane[4] = broadcast(c.b);
     }
 };
 
@@ -383,13 +383,15 @@ inline TriangleSetup span_setup(const EdgeFunction (&e)[3], const PixelRect& box
     return ts;
 }
 
-// The span loop of a large triangle (not lit per pixel): each row's exact
-// span (row_span), its attributes from the barycentrics at its first pixel
-// (in double) plus a step per pixel, lanes aligned in memory (the first
-// and last vector of a span masked), colour packed with saturation.
+// The span loop of a large triangle: each row's exact span (row_span), its
+// attributes from the barycentrics at its first pixel (in double) plus a
+// step per pixel, lanes aligned in memory (the first and last vector of a
+// span masked), colour packed with saturation; lit per pixel, triangle `id`
+// recorded in `deferred` instead (record_lanes).
 template <DepthFunc Func>
 inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::int64_t area, const PixelRect& box,
-                        const RasterState& s, const float provoking[3], const BandTarget& bt, ShadeCounts& counts) {
+                        const RasterState& s, const float provoking[3], const BandTarget& bt, ShadeCounts& counts,
+                        DeferredPixels* deferred, std::int32_t id) {
     using simd::F;
     using simd::I;
     using simd::M;
@@ -414,8 +416,14 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
                                          simd::round_to_int(F::set1(provoking[1] * 255.0f)),
                                          simd::round_to_int(F::set1(provoking[2] * 255.0f)));
     const F lanes = F::set1(float(N));
+    const I deferred_id = I::set1(id);
     for_each_span(span_setup(e, box), [&](const Span& span) {
         const int py = span.y;
+        std::int32_t* ids = nullptr;
+        if (deferred) {
+            deferred->touch(py - bt.clip.y0, span.x0, span.x1);
+            ids = deferred->row_ids(py - bt.clip.y0);
+        }
         const double l1 = double(e[1](span.x0, py)) * inv_area, l2 = double(e[2](span.x0, py)) * inv_area;
         F at[5];
         SCANRAST_UNROLL
@@ -439,6 +447,13 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
                 if (depth_write) store_lanes(depth + x, z, pass, whole, stored);
             }
             counts.passed += unsigned(std::popcount(pass.bits()));
+            if (deferred) {  // padded rows: a whole vector always fits
+                (pass.all()
+                     ? deferred_id
+                     : simd::as_int(simd::select(pass, simd::as_float(deferred_id), simd::as_float(I::load(ids + x)))))
+                    .store(ids + x);
+                continue;
+            }
             I rgba = flat_rgba;
             if (!flat) {
                 F r = simd::fmadd(k, step[2], at[2]), g = simd::fmadd(k, step[3], at[3]),
@@ -527,24 +542,7 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
         return counts;
     }
     // Large: the exact span per row, then lanes along it.
-    if (!deferred) {
-        shade_spans<Func>(t, e, area, box, s, provoking, bt, counts);
-        return counts;
-    }
-    const LanePlanes p(t, s, provoking, deferred, record_deferred(t, e, area, s, deferred));
-    const double inv_area = 1.0 / double(area);
-    const F step1 = F::set1(float(double(e[1].a) * inv_area)), step2 = F::set1(float(double(e[2].a) * inv_area));
-    for_each_span(span_setup(e, box), [&](const Span& span) {
-        const int py = span.y;
-        deferred->touch(py - bt.clip.y0, span.x0, span.x1);
-        const F l1_0 = F::set1(float(double(e[1](span.x0, py)) * inv_area));
-        const F l2_0 = F::set1(float(double(e[2](span.x0, py)) * inv_area));
-        for (int x = span.x0; x < span.x1; x += N) {
-            const F k = F::ramp() + F::set1(float(x - span.x0));
-            const M cover = M::first(span.x1 - x);
-            shade_lanes<Func>(bt, p, s, x, py, cover, simd::fmadd(k, step1, l1_0), simd::fmadd(k, step2, l2_0), counts);
-        }
-    });
+    shade_spans<Func>(t, e, area, box, s, provoking, bt, counts, deferred, record_deferred(t, e, area, s, deferred));
     return counts;
 }
 
