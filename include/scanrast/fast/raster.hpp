@@ -23,7 +23,9 @@ namespace scanrast::fast {
 struct FastTriangle {
     std::int64_t x[3], y[3];
     float z[3], inv_w[3], r[3], g[3], b[3];
-    float eye[6][3];  // per-pixel shading: eye-space position and normal, per vertex
+    // Per-pixel shading, per vertex: 1, the eye-space position and normal,
+    // 0 (the values of the planes of DeferredTriangle over q, in its order).
+    float eye[3][8];
 };
 
 struct BandTarget {
@@ -53,38 +55,13 @@ struct ShadeCounts {
 // A triangle's perspective-correct attributes as planes over pixels from
 // (x, y): value at that pixel's centre, step per pixel in x and in y; q
 // (1/w, or 1 for screen-linear interpolation) first, then the numerators
-// (times q) of the eye-space position and normal.
+// (times q) of the eye-space position and normal, then a 0 (8 floats: one
+// AVX2 vector). See deferred_triangle (fast/pass/raster.hpp).
 struct DeferredTriangle {
     static constexpr int planes = 7;
-    float at[planes], step_x[planes], step_y[planes];
+    alignas(32) float at[8], step_x[8], step_y[8];
     int x, y;
 };
-
-// The planes of t from its edge functions (edge i opposite vertex i) and
-// twice its area, from the pixel of its vertex 0 (so that the planes are
-// evaluated near where they are exact): the barycentrics of vertices 1 and
-// 2 are e[1] / area and e[2] / area. In float, as LanePlanes has them.
-inline DeferredTriangle deferred_triangle(const FastTriangle& t, const EdgeFunction (&e)[3], std::int64_t area,
-                                          bool perspective) noexcept {
-    DeferredTriangle d;
-    d.x = int(t.x[0] >> subpixel_bits), d.y = int(t.y[0] >> subpixel_bits);
-    const float inv_area = float(1.0 / double(area));
-    const float l1 = float(e[1](d.x, d.y)) * inv_area, l2 = float(e[2](d.x, d.y)) * inv_area;
-    const float l1x = float(e[1].a) * inv_area, l2x = float(e[2].a) * inv_area;
-    const float l1y = float(e[1].b) * inv_area, l2y = float(e[2].b) * inv_area;
-    float v[3][DeferredTriangle::planes];
-    for (int i = 0; i < 3; ++i) {
-        const float q = perspective ? t.inv_w[i] : 1.0f;
-        v[i][0] = q;
-        for (int k = 1; k < DeferredTriangle::planes; ++k) v[i][k] = t.eye[k - 1][i] * q;
-    }
-    for (int k = 0; k < DeferredTriangle::planes; ++k) {
-        const float d1 = v[1][k] - v[0][k], d2 = v[2][k] - v[0][k];
-        d.at[k] = v[0][k] + l1 * d1 + l2 * d2;
-        d.step_x[k] = l1x * d1 + l2x * d2, d.step_y[k] = l1y * d1 + l2y * d2;
-    }
-    return d;
-}
 
 // Which triangle (an index into `triangles`, or -1) each pixel of a band's
 // rows shows so far, for draw_band's triangles of one chunk.

@@ -165,9 +165,8 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
             t.b[k] = from_unorm16(pv.colour[2]);
             if (lit) {
                 const EyeVertex& e = s.eye[j];
-                const float a[6] = {e.px, e.py, e.pz, e.nx, e.ny, e.nz};
-                SCANRAST_UNROLL
-                for (int q = 0; q < 6; ++q) t.eye[q][k] = a[q];
+                float* v = t.eye[k];
+                v[0] = 1.0f, v[1] = e.px, v[2] = e.py, v[3] = e.pz, v[4] = e.nx, v[5] = e.ny, v[6] = e.nz, v[7] = 0.0f;
             }
         }
         const ShadeCounts n = rasterize_band(t, draw.raster, provoking, bt, deferred);

@@ -469,6 +469,38 @@ inline void shade_spans(const FastTriangle& t, const EdgeFunction (&e)[3], std::
     });
 }
 
+// The planes of t (DeferredTriangle) from its edge functions (edge i
+// opposite vertex i) and twice its area, from the pixel of its vertex 0
+// (so that the planes are evaluated near where they are exact): the
+// barycentrics of vertices 1 and 2 are e[1] / area and e[2] / area. All
+// eight planes at once, in lanes.
+inline DeferredTriangle deferred_triangle(const FastTriangle& t, const EdgeFunction (&e)[3], std::int64_t area,
+                                          bool perspective) noexcept {
+    using simd::F;
+    constexpr int N = simd::width;
+    DeferredTriangle d;
+    d.x = int(t.x[0] >> subpixel_bits), d.y = int(t.y[0] >> subpixel_bits);
+    const float inv_area = float(1.0 / double(area));
+    const F l1 = F::set1(float(e[1](d.x, d.y)) * inv_area), l2 = F::set1(float(e[2](d.x, d.y)) * inv_area);
+    const F l1x = F::set1(float(e[1].a) * inv_area), l2x = F::set1(float(e[2].a) * inv_area);
+    const F l1y = F::set1(float(e[1].b) * inv_area), l2y = F::set1(float(e[2].b) * inv_area);
+    F q[3];
+    SCANRAST_UNROLL
+    for (int i = 0; i < 3; ++i) q[i] = F::set1(perspective ? t.inv_w[i] : 1.0f);
+    const simd::M eight = simd::M::first(8);  // the 16-lane pass: only 8 planes
+    SCANRAST_UNROLL
+    for (int k = 0; k < 8; k += N) {
+        const auto load = [&](const float* p) { return N > 8 ? F::load(p, eight) : F::load(p); };
+        const auto store = [&](F v, float* p) { return N > 8 ? v.store(p, eight) : v.store(p); };
+        const F v0 = load(t.eye[0] + k) * q[0], v1 = load(t.eye[1] + k) * q[1], v2 = load(t.eye[2] + k) * q[2];
+        const F d1 = v1 - v0, d2 = v2 - v0;
+        store(simd::fmadd(l2, d2, simd::fmadd(l1, d1, v0)), d.at + k);
+        store(simd::fmadd(l2x, d2, l1x * d1), d.step_x + k);
+        store(simd::fmadd(l2y, d2, l1y * d1), d.step_y + k);
+    }
+    return d;
+}
+
 // Lit per pixel: t's planes into deferred->triangles; returns its index
 // there. Else -1.
 SCANRAST_LANE_INLINE std::int32_t record_deferred(const FastTriangle& t, const EdgeFunction (&e)[3], std::int64_t area,

@@ -347,11 +347,9 @@ inline std::uint32_t vertex_stage_lanes(const Mesh* mesh, const ClipVertex* clip
             const lanes::V3 nrm =
                 lanes::unit_or_zero(lanes::transform(u.normal, {F::load(nx), F::load(ny), F::load(nz)}));
             if (u.per_pixel) {
-                alignas(64) float e[6][N];
-                p.x.store(e[0]), p.y.store(e[1]), p.z.store(e[2]);
-                nrm.x.store(e[3]), nrm.y.store(e[4]), nrm.z.store(e[5]);
-                EyeVertex* dst = out.eye.data() + base;
-                for (int i = 0; i < N; ++i) dst[i] = {e[0][i], e[1][i], e[2][i], e[3][i], e[4][i], e[5][i]};
+                static_assert(sizeof(EyeVertex) == 24);
+                const F rows[6] = {p.x, p.y, p.z, nrm.x, nrm.y, nrm.z};
+                simd::store_records6(rows, out.eye.data() + base);         // eye is padded to whole batches
                 for (int i = 0; i < N; ++i) rs[i] = gs[i] = bs[i] = 0.0f;  // lit per fragment
             } else {
                 b.p = p, b.n = nrm;
