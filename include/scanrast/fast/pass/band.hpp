@@ -2,18 +2,102 @@
 // to one band, drawn into the band's rows in submission order. Runs of
 // tiny triangles go to the group rasterizer (AVX-512), tiny ones alone to
 // rasterize_tiny, the rest through the band rasterizer; folded clipped
-// polygons as the reference draws them.
+// polygons as the reference draws them. Lit per pixel, visibility first:
+// the rasterizers record each pixel's last passing fragment
+// (DeferredPixels), then shade_deferred lights each pixel once.
 // No include guard: compiled once per pass (see fast/foreach_pass.hpp).
 #if !defined(SCANRAST_PASS_WIDTH)
 #error "fast/pass/ headers are compiled through fast/foreach_pass.hpp"
 #endif
 
 namespace scanrast::fast::SCANRAST_PASS_NS {
+// Per-pixel Phong, second half: lights the pixels `d` holds (record_lanes)
+// and empties it, in two steps per run of vectors of a row. First each
+// vector's eye-space position and normal (perspective-correct: the
+// numerators over q), each triangle its pixels show giving its lanes. Then
+// the normal made unit and the lighting equations of lighting.hpp,
+// `lit_together` vectors per call (illuminate<K>: their dependency chains,
+// hundreds of cycles deep, overlap). Lanes of no pixel take the values of
+// the vector's first triangle: a pixel's colour depends on the image only,
+// never on what the thread drew before.
+inline constexpr std::size_t lit_together = 4;
+
+inline void shade_deferred(DeferredPixels& d, const VertexUniforms& u, const BandTarget& bt, bool perspective) {
+    using simd::F;
+    using simd::I;
+    using simd::M;
+    constexpr int N = simd::width;
+    constexpr std::size_t K = lit_together, groups = 8;  // a run: up to groups x K vectors
+    lanes::V3 pos[groups][K], nrm[groups][K];
+    std::uint32_t* colour_at[groups * K];
+    M pixels_at[groups * K];
+    bool whole_at[groups * K];
+    std::size_t n = 0;
+    const auto light = [&] {
+        for (std::size_t j = n; j % K != 0; ++j)  // a short group repeats its first vector
+            pos[j / K][j % K] = pos[j / K][0], nrm[j / K][j % K] = nrm[j / K][0];
+        for (std::size_t g = 0; g * K < n; ++g) {
+            lanes::V3 c[K];
+            lanes::unit_or_zero(nrm[g]);
+            lanes::illuminate<K>(u, pos[g], nrm[g], c);
+            for (std::size_t j = 0; j < K && g * K + j < n; ++j)
+                store_lanes(colour_at[g * K + j], rgba8_lanes(c[j].x, c[j].y, c[j].z), pixels_at[g * K + j],
+                            whole_at[g * K + j]);
+        }
+        n = 0;
+    };
+    for (int row = 0; row < bt.clip.y1 - bt.clip.y0; ++row) {
+        const std::size_t r = std::size_t(row);
+        if (d.lo[r] >= d.hi[r]) continue;
+        const int py = bt.clip.y0 + row;
+        std::int32_t* ids = d.row_ids(row);
+        std::uint32_t* colour = bt.colour + std::size_t(memory_row(bt.height, py)) * std::size_t(bt.width);
+        const int x0 = d.lo[r] / N * N, x1 = d.hi[r];
+        for (int x = x0; x < x1; x += N) {
+            const I id = I::load(ids + x);
+            const M pixels = id >= I::set1(0);
+            std::uint32_t left = pixels.bits();
+            if (!left) continue;
+            F num[DeferredTriangle::planes];
+            for (bool first = true; left; first = false) {
+                // The lanes of the triangle of the lowest lane left (read
+                // from memory, not from the vector: no store to forward).
+                const std::int32_t t = ids[x + std::countr_zero(left)];
+                const I ti = I::set1(t);
+                const M mine = (id >= ti) & (ti >= id);
+                left &= ~mine.bits();
+                const DeferredTriangle& tri = d.triangles[std::size_t(t)];
+                const F dx = F::ramp() + F::set1(float(x - tri.x)), dy = F::set1(float(py - tri.y));
+                SCANRAST_UNROLL
+                for (int k = 0; k < DeferredTriangle::planes; ++k) {
+                    const F a = simd::fmadd(dy, F::set1(tri.step_y[k]),
+                                            simd::fmadd(dx, F::set1(tri.step_x[k]), F::set1(tri.at[k])));
+                    num[k] = first ? a : simd::select(mine, a, num[k]);
+                }
+            }
+            const F inv_q = perspective ? simd::rcp(num[0]) : F::set1(1.0f);
+            pos[n / K][n % K] = {num[1] * inv_q, num[2] * inv_q, num[3] * inv_q};
+            nrm[n / K][n % K] = {num[4] * inv_q, num[5] * inv_q, num[6] * inv_q};
+            colour_at[n] = colour + x, pixels_at[n] = pixels, whole_at[n] = blend_whole_vectors && x + N <= bt.width;
+            if (++n == groups * K) light();
+        }
+        std::fill(ids + x0, ids + x1, -1);
+        d.lo[r] = int(d.stride), d.hi[r] = 0;
+    }
+    if (n) light();
+    d.triangles.clear();
+}
+
 // The triangles of chunk `ch` binned to band `band`, into `bt` (the band's
 // rows within the draw's scissor), in submission order.
 inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt, ShadeCounts& counts) {
     const FastDraw& draw = *ch.draw;
-    const VertexUniforms* lit = draw.uniforms.per_pixel ? &draw.uniforms : nullptr;
+    const bool lit = draw.uniforms.per_pixel, perspective = draw.raster.interpolation == Interpolation::perspective;
+    DeferredPixels* deferred = nullptr;
+    if (lit) {
+        deferred = &thread_deferred_pixels();
+        deferred->prepare(bt.clip.y1 - bt.clip.y0, bt.width);
+    }
     // In locals: the pixel stores below could otherwise be taken to change them.
     const std::uint32_t* bin = ch.bins[band].data();
     const std::size_t bin_size = ch.bins[band].size();
@@ -62,6 +146,7 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
         const TriRecord rec = binned(ch, indices, bin[i]);
         const std::uint32_t kind = rec.flags & 3u;
         if (kind == record_folded) {
+            if (deferred) shade_deferred(*deferred, draw.uniforms, bt, perspective);  // drawn before it, lit before it
             rasterize_folded(ch.folds[rec.v[0]], draw, bt, counts);
             continue;
         }
@@ -80,15 +165,15 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
             t.b[k] = from_unorm16(pv.colour[2]);
             if (lit) {
                 const EyeVertex& e = s.eye[j];
-                const float a[6] = {e.px, e.py, e.pz, e.nx, e.ny, e.nz};
-                SCANRAST_UNROLL
-                for (int q = 0; q < 6; ++q) t.eye[q][k] = a[q];
+                float* v = t.eye[k];
+                v[0] = 1.0f, v[1] = e.px, v[2] = e.py, v[3] = e.pz, v[4] = e.nx, v[5] = e.ny, v[6] = e.nz, v[7] = 0.0f;
             }
         }
-        const ShadeCounts n = rasterize_band(t, draw.raster, provoking, bt, lit);
+        const ShadeCounts n = rasterize_band(t, draw.raster, provoking, bt, deferred);
         counts.fragments += n.fragments;
         counts.passed += n.passed;
     }
+    if (deferred) shade_deferred(*deferred, draw.uniforms, bt, perspective);
 }
 
 }  // namespace scanrast::fast::SCANRAST_PASS_NS
