@@ -47,6 +47,12 @@ template <int N> SCANRAST_LANE_INLINE simd::F ddy(const FragmentIn<Lanes, N>& in
     return (F::set1(in.plane_dy[i]) - in.varying[i] * F::set1(in.q_dy)) * in.inv_q;
 }
 
+// GLSL's fwidth: |ddx| + |ddy|, how much varying k changes from one pixel
+// to the next (outlines, antialiased edges).
+template <int N> SCANRAST_LANE_INLINE simd::F fwidth(const FragmentIn<Lanes, N>& in, int k) {
+    return simd::abs(ddx(in, k)) + simd::abs(ddy(in, k));
+}
+
 namespace program_detail {
 using simd::F;
 using simd::I;
@@ -288,10 +294,9 @@ SCANRAST_LANE_INLINE void store_fragment_colour(const BandTarget& bt, const Rast
 // depth test, the fragment function, discard, depth write, colour store.
 template <class P, DepthFunc Func, int V = varying_count_of<P>>
 SCANRAST_LANE_INLINE void shade(const typename P::Uniforms& u, const BandTarget& bt, const RasterState& s,
-                                ProgramPlanes<V>& p, int x, int py, M cover, F l1, F l2, ShadeCounts& counts) {
-    const Rows r = rows_at(bt, memory_row(bt.height, py));
+                                ProgramPlanes<V>& p, const Rows& r, int x, int py, M cover, F l1, F l2,
+                                ShadeCounts& counts) {
     const F z = simd::clamp01(plane_at(p.z, l1, l2));
-    counts.fragments += unsigned(std::popcount(cover.bits()));
     M pass = cover;
     const bool test = s.depth_test && r.depth_bytes;
     const bool whole = blend_whole_vectors && cover.all();
@@ -302,7 +307,13 @@ SCANRAST_LANE_INLINE void shade(const typename P::Uniforms& u, const BandTarget&
         if (!pass.any()) return;
     }
     FragmentIn<Lanes, V>& in = p.in;
-    in.inv_q = p.perspective ? simd::rcp(plane_at(p.q, l1, l2)) : F::set1(1.0f);
+    constexpr bool any_smooth = [] {
+        for (const Qualifier q : P::varyings)
+            if (q == Qualifier::smooth) return true;
+        return false;
+    }();
+    // 1/q for perspective-correct varyings and their derivatives (none to divide: none needed).
+    in.inv_q = any_smooth && p.perspective ? simd::rcp(plane_at(p.q, l1, l2)) : F::set1(1.0f);
     for (int k = 0; k < V; ++k) {
         const std::size_t j = std::size_t(k);
         const Qualifier qual = P::varyings[j];
@@ -360,6 +371,7 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
         const I zero = I::set1(0);
         for (int py = box.y0; py < box.y1; ++py) {
             const std::int32_t dy = py - box.y0;
+            const Rows r = rows_at(bt, memory_row(bt.height, py));
             I ev[3];
             SCANRAST_UNROLL
             for (int i = 0; i < 3; ++i) ev[i] = I::set1(row0[i] + step_y[i] * dy) + I::ramp() * I::set1(step_x[i]);
@@ -368,7 +380,8 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
                 if (cover.any()) {
                     const F l1 = simd::to_float(ev[1] - I::set1(std::int32_t(e[1].bias))) * inv_area;
                     const F l2 = simd::to_float(ev[2] - I::set1(std::int32_t(e[2].bias))) * inv_area;
-                    shade<P, Func>(u, bt, s, p, x, py, cover, l1, l2, counts);
+                    counts.fragments += unsigned(std::popcount(cover.bits()));
+                    shade<P, Func>(u, bt, s, p, r, x, py, cover, l1, l2, counts);
                 }
                 SCANRAST_UNROLL
                 for (int i = 0; i < 3; ++i) ev[i] = ev[i] + I::set1(step_x[i] * N);
@@ -378,14 +391,22 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
     }
     const double inv = 1.0 / double(area);
     const F step1 = F::set1(float(double(e[1].a) * inv)), step2 = F::set1(float(double(e[2].a) * inv));
+    const F lanes = F::set1(float(N));
     for_each_span(span_setup(e, box), [&](const Span& span) {
+        const Rows r = rows_at(bt, memory_row(bt.height, span.y));
         const F l1_0 = F::set1(float(double(e[1](span.x0, span.y)) * inv));
         const F l2_0 = F::set1(float(double(e[2](span.x0, span.y)) * inv));
-        for (int x = span.x0; x < span.x1; x += N) {
-            const F k = F::ramp() + F::set1(float(x - span.x0));
-            shade<P, Func>(u, bt, s, p, x, span.y, M::first(span.x1 - x), simd::fmadd(k, step1, l1_0),
-                           simd::fmadd(k, step2, l2_0), counts);
-        }
+        counts.fragments += std::uint64_t(span.x1 - span.x0);
+        // Vectors start at pixels whose address is a multiple of the vector's
+        // size (as shade_spans): no store splits a cache line.
+        const int lead = int(reinterpret_cast<std::uintptr_t>(r.colour + std::ptrdiff_t(span.x0) *
+                                                                              pixel_bytes(bt.format)) /
+                             std::uintptr_t(pixel_bytes(bt.format)) % unsigned(N));
+        F k = F::ramp() - F::set1(float(lead));  // each lane's distance from the span's first pixel
+        M cover = M::first(span.x1 - span.x0 + lead) & ~M::first(lead);
+        for (int x = span.x0 - lead; x < span.x1; x += N, k = k + lanes, cover = M::first(span.x1 - x))
+            shade<P, Func>(u, bt, s, p, r, x, span.y, cover, simd::fmadd(k, step1, l1_0), simd::fmadd(k, step2, l2_0),
+                           counts);
     });
 }
 
@@ -407,7 +428,9 @@ inline void rasterize_folded(const typename P::Uniforms& u, const FoldedPolygon&
         ProgramPlanes<V> p;
         program_planes<P>(t, e, piece.area, s, p);
         const double l1 = double(e[1](px, py)) / double(piece.area), l2 = double(e[2](px, py)) / double(piece.area);
-        shade<P, Func>(u, bt, s, p, px, py, M::first(1), F::set1(float(l1)), F::set1(float(l2)), counts);
+        ++counts.fragments;
+        shade<P, Func>(u, bt, s, p, rows_at(bt, memory_row(bt.height, py)), px, py, M::first(1), F::set1(float(l1)),
+                       F::set1(float(l2)), counts);
     });
 }
 

@@ -15,6 +15,7 @@ inline F floor(F a) {
 inline F fract(F a) { return a - floor(a); }
 inline F mix(F a, F b, F t) { return a + (b - a) * t; }
 inline F abs(F a) { return max(a, F::set1(0.0f) - a); }
+inline F operator-(F a) { return F::set1(0.0f) - a; }
 }  // namespace simd
 
 namespace lanes {
