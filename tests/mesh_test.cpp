@@ -51,6 +51,27 @@ TEST_CASE("validate_structure: index count, normal and colour counts; not the in
     CHECK(contains(error_message([&] { scanrast::validate_structure(m); }), "mesh has 3 colours for 4 positions"));
     m.colours.assign(4, glm::vec3(1.0f));
     CHECK_NOTHROW(scanrast::validate_structure(m));
+    // The arrays programs read: alphas, texture coordinates, attributes of 1 to 4 floats, at most 8.
+    m.alphas.assign(5, 1.0f);
+    CHECK(contains(error_message([&] { scanrast::validate_structure(m); }), "mesh has 5 alphas for 4 positions"));
+    m.alphas.assign(4, 0.5f);
+    m.texcoords.assign(2, glm::vec2(0.0f));
+    CHECK(contains(error_message([&] { scanrast::validate_structure(m); }),
+                   "mesh has 2 texture coordinates for 4 positions"));
+    m.texcoords.assign(4, glm::vec2(0.0f));
+    CHECK_NOTHROW(scanrast::validate_structure(m));
+    m.attributes = {{0, {}}};
+    CHECK(contains(error_message([&] { scanrast::validate_structure(m); }),
+                   "mesh attribute 0 has size 0 (1 to 4 floats per vertex)"));
+    m.attributes = {{2, std::vector<float>(8)}, {5, std::vector<float>(20)}};
+    CHECK(contains(error_message([&] { scanrast::validate_structure(m); }), "mesh attribute 1 has size 5"));
+    m.attributes = {{2, std::vector<float>(8)}, {3, std::vector<float>(11)}};
+    CHECK(contains(error_message([&] { scanrast::validate_structure(m); }),
+                   "mesh attribute 1 has 11 values for 4 positions of 3"));
+    m.attributes.assign(9, {1, std::vector<float>(4)});
+    CHECK(contains(error_message([&] { scanrast::validate_structure(m); }), "mesh has 9 attributes, more than 8"));
+    m.attributes.assign(8, {4, std::vector<float>(16)});
+    CHECK_NOTHROW(scanrast::validate_structure(m));
 
     // Index values are validate()'s: the first index out of range, its position and the vertex count.
     m = unit_quad();
