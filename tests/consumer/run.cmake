@@ -74,7 +74,7 @@ if(MODE STREQUAL "cxx17")
   file(GLOB_RECURSE headers RELATIVE "${SCANRAST_SOURCE_DIR}/include"
     "${SCANRAST_SOURCE_DIR}/include/scanrast/*.hpp")
   # Not headers to include alone: the fast path's per-pass bodies and the pass loop that compiles them.
-  list(FILTER headers EXCLUDE REGEX "scanrast/fast/pass/|(foreach_pass|program_passes)\\.hpp$")
+  list(FILTER headers EXCLUDE REGEX "scanrast/fast/pass/|scanrast/programs/|(foreach_pass|program_passes)\\.hpp$")
   list(SORT headers)
   foreach(cxx IN LISTS compilers)
     foreach(header IN LISTS headers)

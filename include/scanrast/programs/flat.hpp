@@ -5,13 +5,13 @@
 struct Flat {
     using Uniforms = scanrast::detail::FlatUniforms;
     static constexpr scanrast::Qualifier varyings[] = {scanrast::Qualifier::flat, scanrast::Qualifier::flat,
-                                                       scanrast::Qualifier::flat, scanrast::Qualifier::flat};
+                                                       scanrast::Qualifier::flat};
     template <class L>
-    static void vertex(const Uniforms& u, const scanrast::VertexIn<L>& in, scanrast::VertexOut<L, 4>& out) {
+    static void vertex(const Uniforms& u, const scanrast::VertexIn<L>& in, scanrast::VertexOut<L, 3>& out) {
         Gouraud::vertex(u, in, out);
     }
     template <class L>
-    static void fragment(const Uniforms&, const scanrast::FragmentIn<L, 4>& in, scanrast::FragmentOut<L>& out) {
-        for (int c = 0; c < 4; ++c) out.colour[c] = in.varying[c];
+    static void fragment(const Uniforms& u, const scanrast::FragmentIn<L, 3>& in, scanrast::FragmentOut<L>& out) {
+        Gouraud::fragment(u, in, out);
     }
 };

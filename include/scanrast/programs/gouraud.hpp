@@ -11,13 +11,13 @@
 struct Gouraud {
     using Uniforms = scanrast::detail::GouraudUniforms;
     static constexpr scanrast::Qualifier varyings[] = {scanrast::Qualifier::smooth, scanrast::Qualifier::smooth,
-                                                       scanrast::Qualifier::smooth, scanrast::Qualifier::smooth};
+                                                       scanrast::Qualifier::smooth};
 
-    // The lit (or unlit) colour of a vertex, alpha in out.varying[3].
+    // The lit (or unlit) colour of a vertex (its alpha is the same for every
+    // vertex: a uniform, not a varying).
     template <class L>
     static void vertex(const scanrast::detail::GouraudUniforms& u, const scanrast::VertexIn<L>& in,
-                       scanrast::VertexOut<L, 4>& out) {
-        using F = typename L::F;
+                       scanrast::VertexOut<L, 3>& out) {
         const scanrast::fast::VertexUniforms& v = *u.lit;
         transform_point(v.mvp, in.position, out.position);  // bit for bit the reference's
         typename L::V3 c;
@@ -25,16 +25,15 @@ struct Gouraud {
             const typename L::V3 p = transform_point3(v.model_view, in.position);
             const typename L::V3 n = normalize(transform_vector(v.normal, in.normal));
             c = illuminate(v, p, n);  // emission + global ambient + the lights (lighting.hpp's equations)
-            out.varying[3] = F::set1(v.material.alpha);
         } else {
             c = u.mesh_colours ? typename L::V3{in.colour[0], in.colour[1], in.colour[2]} : splat3(v.material.diffuse);
             c = {clamp01(c.x), clamp01(c.y), clamp01(c.z)};
-            out.varying[3] = F::set1(1.0f);
         }
         out.varying[0] = c.x, out.varying[1] = c.y, out.varying[2] = c.z;
     }
     template <class L>
-    static void fragment(const Uniforms&, const scanrast::FragmentIn<L, 4>& in, scanrast::FragmentOut<L>& out) {
-        for (int c = 0; c < 4; ++c) out.colour[c] = in.varying[c];
+    static void fragment(const Uniforms& u, const scanrast::FragmentIn<L, 3>& in, scanrast::FragmentOut<L>& out) {
+        for (int c = 0; c < 3; ++c) out.colour[c] = in.varying[c];
+        out.colour[3] = L::F::set1(u.lit->lighting ? u.lit->material.alpha : 1.0f);
     }
 };

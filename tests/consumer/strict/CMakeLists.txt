@@ -22,8 +22,9 @@ set(strict_flags -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversio
 # One translation unit per header.
 set(include_dir "${SCANRAST_SOURCE_DIR}/include")
 file(GLOB_RECURSE headers RELATIVE "${include_dir}" "${include_dir}/scanrast/*.hpp")
-# Not headers to include alone: the fast path's per-pass bodies and the pass loop that compiles them.
-list(FILTER headers EXCLUDE REGEX "scanrast/fast/pass/|(foreach_pass|program_passes)\\.hpp$")
+# Not headers to include alone: the fast path's per-pass bodies, program files (compiled per pass)
+# and the pass loops that compile them.
+list(FILTER headers EXCLUDE REGEX "scanrast/fast/pass/|scanrast/programs/|(foreach_pass|program_passes)\\.hpp$")
 list(SORT headers)
 set(core_sources)
 set(io_sources)

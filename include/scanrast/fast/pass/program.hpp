@@ -214,6 +214,20 @@ SCANRAST_LANE_INLINE void store_depth(const Rows& r, int x, F z, M m, bool whole
         if (bits >> i & 1u) scanrast::detail::store_unaligned(r.depth_bytes + 4 * (x + i), d[i]);
 }
 
+// byte / 255 rounded as the division rounds it (load_colour's): with fused
+// multiply-add, the product by 1/255 and one correction step give the
+// correctly rounded quotient for every byte (checked for all 256), at a
+// fraction of a division's cost; without, the division itself.
+SCANRAST_LANE_INLINE F unorm8_to_float(I byte) {
+    const F x = simd::to_float(byte);
+#if SCANRAST_PASS_WIDTH >= 8
+    const F c = F::set1(1.0f / 255.0f), r = x * c;
+    return simd::fmadd(simd::fmadd(F::set1(-255.0f), r, x), c, r);
+#else
+    return x / F::set1(255.0f);
+#endif
+}
+
 // The colour lanes c of the pixels in `m` (from pixel x of the row) into
 // the target: blended with what is stored and masked as blend.hpp says.
 // RGBA8 and BGRA8 rows whose pixels are 4-byte aligned are moved in lanes
@@ -230,7 +244,7 @@ SCANRAST_LANE_INLINE void store_fragment_colour(const BandTarget& bt, const Rast
         for (int i = 0; i < 4; ++i) src[i] = simd::min(simd::max(c[i], zero), one);  // NaN as 0
         const bool plain = s.blend == BlendMode::none && s.colour_mask.all();
         I stored = I::set1(0);
-        F dst[4];
+        F dst[4] = {zero, zero, zero, zero};
         if (!plain) {
             stored = simd::as_int(load_lanes(p, m, whole));
             SCANRAST_UNROLL
@@ -239,21 +253,22 @@ SCANRAST_LANE_INLINE void store_fragment_colour(const BandTarget& bt, const Rast
                                : i == 1 ? stored.shr<8>()
                                : i == 2 ? stored.shr<16>()
                                         : stored.shr<24>();
-                dst[i] = simd::to_float(byte & I::set1(0xff)) / k;  // as load_colour: byte / 255
+                dst[i] = unorm8_to_float(byte & I::set1(0xff));
             }
             if (bt.format == PixelFormat::bgra8) std::swap(dst[0], dst[2]);
         }
+        // The blend equation as src x sf + dst x df (blend.hpp's table), the
+        // factors chosen once per vector rather than per channel.
         const F sa = src[3];
+        const bool multiply = s.blend == BlendMode::multiply;
+        F sf = one, df = zero;
+        if (s.blend == BlendMode::alpha) sf = sa, df = one - sa;
+        if (s.blend == BlendMode::premultiplied) df = one - sa;
+        if (s.blend == BlendMode::additive) df = one;
         SCANRAST_UNROLL
         for (int i = 0; i < 4; ++i) {
-            switch (s.blend) {
-                case BlendMode::none: out[i] = src[i]; break;
-                case BlendMode::alpha: out[i] = src[i] * sa + dst[i] * (one - sa); break;
-                case BlendMode::premultiplied: out[i] = src[i] + dst[i] * (one - sa); break;
-                case BlendMode::additive: out[i] = src[i] + dst[i]; break;
-                case BlendMode::multiply: out[i] = src[i] * dst[i]; break;
-            }
-            out[i] = simd::min(simd::max(out[i], zero), one);
+            const F c = multiply ? src[i] * dst[i] : src[i] * sf + dst[i] * df;
+            out[i] = simd::min(simd::max(c, zero), one);
         }
         if (bt.format == PixelFormat::bgra8) std::swap(out[0], out[2]);
         I px = simd::round_to_int(out[0] * k) | simd::round_to_int(out[1] * k).shl<8>() |
@@ -399,14 +414,21 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
         counts.fragments += std::uint64_t(span.x1 - span.x0);
         // Vectors start at pixels whose address is a multiple of the vector's
         // size (as shade_spans): no store splits a cache line.
-        const int lead = int(reinterpret_cast<std::uintptr_t>(r.colour + std::ptrdiff_t(span.x0) *
-                                                                              pixel_bytes(bt.format)) /
-                             std::uintptr_t(pixel_bytes(bt.format)) % unsigned(N));
+        const int lead =
+            int(reinterpret_cast<std::uintptr_t>(r.colour + std::ptrdiff_t(span.x0) * pixel_bytes(bt.format)) /
+                std::uintptr_t(pixel_bytes(bt.format)) % unsigned(N));
         F k = F::ramp() - F::set1(float(lead));  // each lane's distance from the span's first pixel
         M cover = M::first(span.x1 - span.x0 + lead) & ~M::first(lead);
+        // The span's state in locals: the pixel stores (vector stores, which
+        // may alias anything) would otherwise make every vector reload it.
+        ProgramPlanes<V> lp = p;
+        const BandTarget lbt = bt;
+        const RasterState ls = s;
+        ShadeCounts n;
         for (int x = span.x0 - lead; x < span.x1; x += N, k = k + lanes, cover = M::first(span.x1 - x))
-            shade<P, Func>(u, bt, s, p, r, x, span.y, cover, simd::fmadd(k, step1, l1_0), simd::fmadd(k, step2, l2_0),
-                           counts);
+            shade<P, Func>(u, lbt, ls, lp, r, x, span.y, cover, simd::fmadd(k, step1, l1_0),
+                           simd::fmadd(k, step2, l2_0), n);
+        counts.passed += n.passed;
     });
 }
 
