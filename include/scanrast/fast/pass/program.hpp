@@ -267,8 +267,8 @@ SCANRAST_LANE_INLINE void store_fragment_colour(const BandTarget& bt, const Rast
         if (s.blend == BlendMode::additive) df = one;
         SCANRAST_UNROLL
         for (int i = 0; i < 4; ++i) {
-            const F c = multiply ? src[i] * dst[i] : src[i] * sf + dst[i] * df;
-            out[i] = simd::min(simd::max(c, zero), one);
+            const F blended = multiply ? src[i] * dst[i] : src[i] * sf + dst[i] * df;
+            out[i] = simd::min(simd::max(blended, zero), one);
         }
         if (bt.format == PixelFormat::bgra8) std::swap(out[0], out[2]);
         I px = simd::round_to_int(out[0] * k) | simd::round_to_int(out[1] * k).shl<8>() |
