@@ -22,6 +22,9 @@
 //   #include <scanrast/program_passes.hpp>
 //
 // after which scanrast::draw(framebuffer, mesh, uniforms, options) draws it.
+// A program that also declares `static constexpr bool shading_from_options
+// = true;` has every varying flat when Options::shading is Shading::flat
+// (as programs/gouraud.hpp, which draws both flat and Gouraud shading).
 // The header is compiled once per pass because a compiler gives a function
 // the instruction set it is defined with: a template defined in an ordinary
 // header and instantiated with AVX2 lanes could not inline the AVX2 lane
@@ -53,6 +56,14 @@ inline constexpr int max_attributes = 8;  // user attributes a mesh may carry
 namespace detail {
 // Array sizes for n varyings (one where a program has none).
 constexpr std::size_t slots(int n) noexcept { return n > 0 ? std::size_t(n) : 1u; }
+
+// Whether program P takes flat shading from Options (see above).
+template <class P> constexpr bool shading_from_options = [] {
+    if constexpr (requires { P::shading_from_options; })
+        return bool(P::shading_from_options);
+    else
+        return false;
+}();
 }  // namespace detail
 
 // What the vertex function reads of one vertex per lane: the mesh's arrays
@@ -132,6 +143,7 @@ struct ProgramKernels {
     int width = 0;
     int varying_count = 0;
     const Qualifier* qualifiers = nullptr;
+    bool shading_from_options = false;  // Options::shading == flat makes every varying flat
     // Fast path: the vertex stage of a draw's vertices [begin, end) (the or
     // of their outcodes), and a chunk's triangles of one band.
     std::uint32_t (*vertex_stage)(fast::FastDraw& d, std::size_t begin, std::size_t end) = nullptr;
@@ -142,6 +154,15 @@ struct ProgramKernels {
     bool (*reference_fragment)(const void* uniforms, const ReferenceFragment& in, float (&colour)[4]) = nullptr;
 };
 
+// The varyings drawn flat, bit k for varying k: those qualified flat, and
+// all of a program that takes its shading from Options when it is flat.
+inline std::uint32_t flat_varyings(const ProgramKernels& k, bool flat_shading) noexcept {
+    std::uint32_t mask = 0;
+    for (int i = 0; i < k.varying_count; ++i)
+        if (k.qualifiers[i] == Qualifier::flat || (flat_shading && k.shading_from_options)) mask |= 1u << i;
+    return mask;
+}
+
 // ProgramTable<Uniforms>::for_width(w): the program drawn with these
 // uniforms in the pass of width w (16, 8, 4 or 1), or null; reference():
 // the reference's. Defined by <scanrast/program_passes.hpp>; where it is
@@ -149,10 +170,9 @@ struct ProgramKernels {
 // the header comment).
 template <class Uniforms> struct ProgramTable;
 
-// The uniforms (none) of the programs the fast path draws clip-space input
+// The uniforms (none) of the program the fast path draws clip-space input
 // with where its built-in rasterizer does not (programs/clip_colour.hpp).
 struct ClipColourUniforms {};
-struct ClipFlatColourUniforms {};
 }  // namespace detail
 
 }  // namespace scanrast

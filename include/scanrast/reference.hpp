@@ -131,6 +131,7 @@ struct ProgramShader {
     const ProgramKernels* kernels;
     const void* uniforms;
     bool perspective = true;
+    std::uint32_t flat = 0;       // flat_varyings' mask
     std::uint32_t primitive = 0;  // the triangle being drawn
 
     bool program_fragment(const TriangleSetup& t, const Fragment& f, const std::array<double, 3>& l,
@@ -150,7 +151,7 @@ struct ProgramShader {
         for (int k = 0; k < kernels->varying_count; ++k) {
             const std::size_t j = std::size_t(k);
             const double a[3] = {v[0].varyings[j], v[1].varyings[j], v[2].varyings[j]};
-            switch (kernels->qualifiers[j]) {
+            switch (flat >> k & 1u ? Qualifier::flat : kernels->qualifiers[j]) {
                 case Qualifier::flat:
                     in.varying[j] = v[0].varyings[j];
                     in.plane_dx[j] = in.plane_dy[j] = 0.0f;
@@ -187,13 +188,14 @@ inline Stats draw_program_reference(const FramebufferView& fb, const Mesh& mesh,
     const TriangleContext ctx = triangle_context(o, fb.width(), fb.height());
     std::vector<ClipVertex> vertices(mesh.vertex_count());
     for (std::size_t i = 0; i < vertices.size(); ++i) k.reference_vertex(uniforms, mesh, i, vertices[i]);
-    ProgramShader shade{&k, uniforms, o.interpolation == Interpolation::perspective};
+    const std::uint32_t flat = flat_varyings(k, o.shading == Shading::flat);
+    ProgramShader shade{&k, uniforms, o.interpolation == Interpolation::perspective, flat};
     Stats stats;
     const auto& idx = mesh.indices;
     for (std::size_t i = 0; i + 2 < idx.size(); i += 3) {
         ClipVertex a = vertices[idx[i]], b = vertices[idx[i + 1]], c = vertices[idx[i + 2]];
         for (int q = 0; q < k.varying_count; ++q)  // the provoking vertex: the last, as for flat colour
-            if (k.qualifiers[q] == Qualifier::flat)
+            if (flat >> q & 1u)
                 a.varyings[std::size_t(q)] = b.varyings[std::size_t(q)] = c.varyings[std::size_t(q)];
         shade.primitive = std::uint32_t(i / 3);
         draw_triangle(fb, ctx, a, b, c, shade, stats);

@@ -72,7 +72,6 @@ struct FastDraw {
     std::uint32_t program_flat = 0;
     // The built-in lighting drawn as a program (programs/gouraud.hpp, ...): their uniforms.
     detail::GouraudUniforms gouraud_uniforms;
-    detail::FlatUniforms flat_uniforms;
     detail::PhongUniforms phong_uniforms;
 
     std::size_t triangle_count() const noexcept { return index_count / 3; }

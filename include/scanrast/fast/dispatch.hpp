@@ -171,21 +171,17 @@ inline void set_simd_width(int width) {
 }
 
 }  // namespace scanrast
-// The programs that draw clip-space input where the built-in rasterizer
+// The program that draws clip-space input where the built-in rasterizer
 // does not (blending, masks, other formats, views), compiled per pass.
+// Every translation unit compiles these, so there are as few as can be:
+// flat shading is Options', not a program of its own.
 #define SCANRAST_PROGRAM ClipColour
 #define SCANRAST_PROGRAM_FILE "../../programs/clip_colour.hpp"  // from fast/pass/program_user.hpp
-#include "../program_passes.hpp"
-#define SCANRAST_PROGRAM ClipFlatColour
-#define SCANRAST_PROGRAM_FILE "../../programs/clip_flat_colour.hpp"
 #include "../program_passes.hpp"
 // The built-in lighting as programs, for the targets and states its own
 // rasterizers do not draw.
 #define SCANRAST_PROGRAM Gouraud
 #define SCANRAST_PROGRAM_FILE "../../programs/gouraud.hpp"
-#include "../program_passes.hpp"
-#define SCANRAST_PROGRAM Flat
-#define SCANRAST_PROGRAM_FILE "../../programs/flat.hpp"
 #include "../program_passes.hpp"
 #define SCANRAST_PROGRAM Phong
 #define SCANRAST_PROGRAM_FILE "../../programs/phong.hpp"

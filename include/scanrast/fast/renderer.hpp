@@ -160,9 +160,7 @@ public:
         d.uniforms.lights_prepared.clear();
         d.program = &k;
         d.program_uniforms = uniforms;
-        d.program_flat = 0;
-        for (int i = 0; i < k.varying_count; ++i)
-            if (k.qualifiers[i] == Qualifier::flat) d.program_flat |= 1u << i;
+        d.program_flat = detail::flat_varyings(k, o.shading == Shading::flat);
         queue_draw(d, o);
     }
 
@@ -374,8 +372,9 @@ private:
                         " threads (fixed when it was made; 0 means one per hardware thread)");
     }
     // A queued draw of the built-in lighting, to be drawn through its
-    // programs (programs/gouraud.hpp, flat.hpp, phong.hpp): for blending,
-    // masks, alpha and targets other than an owned RGBA8 framebuffer.
+    // programs (programs/gouraud.hpp, flat shading included, and phong.hpp):
+    // for blending, masks, alpha and targets other than an owned RGBA8
+    // framebuffer.
     void use_lit_program(fast::FastDraw& d) const {
         const int w = simd_width();
         const detail::GouraudUniforms u{&d.uniforms, !d.mesh->colours.empty()};
@@ -384,19 +383,13 @@ private:
             static_cast<detail::GouraudUniforms&>(d.phong_uniforms) = u;
             d.program_uniforms = &d.phong_uniforms;
             k = detail::ProgramTable<detail::PhongUniforms>::for_width(w);
-        } else if (d.raster.shading == Shading::flat) {
-            static_cast<detail::GouraudUniforms&>(d.flat_uniforms) = u;
-            d.program_uniforms = &d.flat_uniforms;
-            k = detail::ProgramTable<detail::FlatUniforms>::for_width(w);
         } else {
             d.gouraud_uniforms = u;
             d.program_uniforms = &d.gouraud_uniforms;
             k = detail::ProgramTable<detail::GouraudUniforms>::for_width(w);
         }
         d.program = k;
-        d.program_flat = 0;
-        for (int i = 0; i < k->varying_count; ++i)
-            if (k->qualifiers[i] == Qualifier::flat) d.program_flat |= 1u << i;
+        d.program_flat = detail::flat_varyings(*k, d.raster.shading == Shading::flat);
     }
 
     // The slot of the next draw; it is queued (draws_used_ counts it) by queue_draw only.
@@ -523,13 +516,8 @@ inline Stats draw_clip_program(const FramebufferView& fb, std::span<const ClipVe
         m.indices.assign(indices.begin(), indices.end());
     }
     Renderer& r = thread_renderer(o.threads);
-    const bool flat = o.shading == Shading::flat;
-    static constexpr detail::ClipColourUniforms smooth_uniforms{};
-    static constexpr detail::ClipFlatColourUniforms flat_uniforms{};
-    const detail::ProgramKernels* k =
-        flat ? detail::ProgramTable<detail::ClipFlatColourUniforms>::for_width(r.simd_width())
-             : detail::ProgramTable<detail::ClipColourUniforms>::for_width(r.simd_width());
-    r.draw_program(m, flat ? static_cast<const void*>(&flat_uniforms) : &smooth_uniforms, *k, o);
+    static constexpr detail::ClipColourUniforms uniforms{};  // flat shading from o, as Gouraud
+    r.draw_program(m, &uniforms, *detail::ProgramTable<detail::ClipColourUniforms>::for_width(r.simd_width()), o);
     return r.flush(fb);
 }
 }  // namespace fast

@@ -136,14 +136,13 @@ struct VertexUniforms {
 }  // namespace scanrast::fast
 
 namespace scanrast::detail {
-// The uniforms of the built-in lighting's programs (programs/gouraud.hpp,
-// flat.hpp, phong.hpp): a draw's vertex uniforms, and whether its mesh has
+// The uniforms of the built-in lighting's programs (programs/gouraud.hpp
+// and phong.hpp): a draw's vertex uniforms, and whether its mesh has
 // colours (drawn unlit, else the material's diffuse colour).
 struct GouraudUniforms {
     const fast::VertexUniforms* lit = nullptr;
     bool mesh_colours = false;
 };
-struct FlatUniforms : GouraudUniforms {};
 struct PhongUniforms : GouraudUniforms {};
 }  // namespace scanrast::detail
 #endif  // SCANRAST_CXX20

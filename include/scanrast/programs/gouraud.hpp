@@ -1,7 +1,8 @@
 // The built-in lighting as a program (program.hpp): the lighting equations
 // per vertex (Gouraud shading), in eye space, both models and every light
 // type, as the fast path's vertex stage evaluates them (lanes::illuminate),
-// the colour interpolated perspective-correct; unlit meshes in their vertex
+// the colour interpolated perspective-correct (flat shading where
+// Options::shading says so: shading_from_options, program.hpp); unlit meshes in their vertex
 // colours or the material's diffuse colour. Alpha is the material's diffuse
 // alpha. The fast path draws the built-in lighting through it where its
 // own rasterizer does not go (blending, colour masks, alpha, BGRA8, RGBA32F
@@ -12,6 +13,7 @@ struct Gouraud {
     using Uniforms = scanrast::detail::GouraudUniforms;
     static constexpr scanrast::Qualifier varyings[] = {scanrast::Qualifier::smooth, scanrast::Qualifier::smooth,
                                                        scanrast::Qualifier::smooth};
+    static constexpr bool shading_from_options = true;
 
     // The lit (or unlit) colour of a vertex (its alpha is the same for every
     // vertex: a uniform, not a varying).

@@ -155,11 +155,15 @@ inline void bin_chunk(TriChunk& c, const PixelRect& scissor, int bands, std::uin
             xa.store(x[0]), xb.store(x[1]), xc.store(x[2]);
             ya.store(y[0]), yb.store(y[1]), yc.store(y[2]);
             // The outcodes (the high half of word 5) only when some vertex has one.
-            const I code =
+            // (Not as a select of zero or the gathered codes, then compared:
+            // GCC 12 at -O3 left the AVX-512 mask of that compare with
+            // garbage in its high bits, and every count went wrong.)
+            const std::uint32_t special =
                 any_code == 0
-                    ? zero
-                    : (I::gather(words + 5, ka) | I::gather(words + 5, kb) | I::gather(words + 5, kc)).shr<16>();
-            const std::uint32_t special = (code >= I::set1(1)).bits();
+                    ? 0u
+                    : ((I::gather(words + 5, ka) | I::gather(words + 5, kb) | I::gather(words + 5, kc)).shr<16>() >=
+                       I::set1(1))
+                          .bits();
             std::uint32_t pos = 0, neg = 0;
             // In 32-bit lanes when every difference is below 2^15 (the products
             // are then below 2^30), else in double lanes.

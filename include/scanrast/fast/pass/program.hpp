@@ -127,7 +127,8 @@ struct Triangle {
     std::int64_t x[3], y[3];
     float z[3], inv_w[3];
     float v[3][max_varyings];
-    int provoking = 2;  // the vertex whose flat varyings count
+    int provoking = 2;            // the vertex whose flat varyings count
+    std::uint32_t flat_mask = 0;  // varying k is flat where bit k is set (FastDraw::program_flat)
     bool front_facing = true;
     std::uint32_t primitive = 0;
 };
@@ -139,14 +140,24 @@ template <int V> struct ProgramPlanes {
     Plane<F> z, q;
     Plane<F> v[scanrast::detail::slots(V)];
     F flat[scanrast::detail::slots(V)];
+    std::uint32_t flat_mask;  // the Triangle's
     bool perspective;
     FragmentIn<Lanes, V> in;  // the per-triangle part of every fragment's input
 };
+
+// Whether varying k is flat: by its qualifier, or, for a program that
+// takes its shading from Options (program.hpp), because the draw is flat.
+template <class P, int V> SCANRAST_LANE_INLINE bool is_flat(const ProgramPlanes<V>& p, int k) {
+    if (P::varyings[std::size_t(k)] == Qualifier::flat) return true;
+    if constexpr (scanrast::detail::shading_from_options<P>) return (p.flat_mask >> k & 1u) != 0;
+    return false;
+}
 
 template <class P, int V = varying_count_of<P>>
 SCANRAST_LANE_INLINE void program_planes(const Triangle& t, const EdgeFunction (&e)[3], std::int64_t area,
                                          const RasterState& s, ProgramPlanes<V>& p) {
     p.perspective = s.interpolation == Interpolation::perspective;
+    p.flat_mask = t.flat_mask;
     float q[3];
     SCANRAST_UNROLL
     for (int i = 0; i < 3; ++i) q[i] = p.perspective ? t.inv_w[i] : 1.0f;
@@ -163,7 +174,7 @@ SCANRAST_LANE_INLINE void program_planes(const Triangle& t, const EdgeFunction (
     p.in.primitive = t.primitive;
     for (int k = 0; k < V; ++k) {
         const std::size_t j = std::size_t(k);
-        const Qualifier qual = P::varyings[j];
+        const Qualifier qual = is_flat<P>(p, k) ? Qualifier::flat : P::varyings[j];
         p.in.qualifier[j] = qual;
         const float a[3] = {t.v[0][j], t.v[1][j], t.v[2][j]};
         if (qual == Qualifier::flat) {
@@ -307,7 +318,7 @@ SCANRAST_LANE_INLINE void store_fragment_colour(const BandTarget& bt, const Rast
 
 // The pixels of `cover` from pixel x of window row py (barycentrics l1, l2):
 // depth test, the fragment function, discard, depth write, colour store.
-template <class P, DepthFunc Func, int V = varying_count_of<P>>
+template <class P, int V = varying_count_of<P>>
 SCANRAST_LANE_INLINE void shade(const typename P::Uniforms& u, const BandTarget& bt, const RasterState& s,
                                 ProgramPlanes<V>& p, const Rows& r, int x, int py, M cover, F l1, F l2,
                                 ShadeCounts& counts) {
@@ -318,7 +329,9 @@ SCANRAST_LANE_INLINE void shade(const typename P::Uniforms& u, const BandTarget&
     F stored = z;
     if (test) {
         stored = load_depth(r, x, cover, whole);
-        pass = pass & depth_pass<Func>(z, stored, s.depth_func);
+        // One instance per program and pass (its size multiplies with each), so
+        // the depth function is the state's, chosen per vector.
+        pass = pass & depth_pass<depth_func_of_state>(z, stored, s.depth_func);
         if (!pass.any()) return;
     }
     FragmentIn<Lanes, V>& in = p.in;
@@ -331,10 +344,9 @@ SCANRAST_LANE_INLINE void shade(const typename P::Uniforms& u, const BandTarget&
     in.inv_q = any_smooth && p.perspective ? simd::rcp(plane_at(p.q, l1, l2)) : F::set1(1.0f);
     for (int k = 0; k < V; ++k) {
         const std::size_t j = std::size_t(k);
-        const Qualifier qual = P::varyings[j];
-        in.varying[j] = qual == Qualifier::flat                      ? p.flat[j]
-                        : qual == Qualifier::smooth && p.perspective ? plane_at(p.v[j], l1, l2) * in.inv_q
-                                                                     : plane_at(p.v[j], l1, l2);
+        in.varying[j] = is_flat<P>(p, k)                                      ? p.flat[j]
+                        : P::varyings[j] == Qualifier::smooth && p.perspective ? plane_at(p.v[j], l1, l2) * in.inv_q
+                                                                               : plane_at(p.v[j], l1, l2);
     }
     in.x = F::ramp() + F::set1(float(x) + 0.5f);
     in.y = F::set1(float(py) + 0.5f);
@@ -354,7 +366,7 @@ SCANRAST_LANE_INLINE void shade(const typename P::Uniforms& u, const BandTarget&
 // One triangle into the rows of one band: every pixel of its box in lanes
 // when its edge values fit int32 (as rasterize_band_impl), else each row's
 // exact span (row_span) walked in lanes.
-template <class P, DepthFunc Func>
+template <class P>
 inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const RasterState& s, const BandTarget& bt,
                       ShadeCounts& counts) {
     constexpr int V = varying_count_of<P>;
@@ -396,7 +408,7 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
                     const F l1 = simd::to_float(ev[1] - I::set1(std::int32_t(e[1].bias))) * inv_area;
                     const F l2 = simd::to_float(ev[2] - I::set1(std::int32_t(e[2].bias))) * inv_area;
                     counts.fragments += unsigned(std::popcount(cover.bits()));
-                    shade<P, Func>(u, bt, s, p, r, x, py, cover, l1, l2, counts);
+                    shade<P>(u, bt, s, p, r, x, py, cover, l1, l2, counts);
                 }
                 SCANRAST_UNROLL
                 for (int i = 0; i < 3; ++i) ev[i] = ev[i] + I::set1(step_x[i] * N);
@@ -426,7 +438,7 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
         const RasterState ls = s;
         ShadeCounts n;
         for (int x = span.x0 - lead; x < span.x1; x += N, k = k + lanes, cover = M::first(span.x1 - x))
-            shade<P, Func>(u, lbt, ls, lp, r, x, span.y, cover, simd::fmadd(k, step1, l1_0),
+            shade<P>(u, lbt, ls, lp, r, x, span.y, cover, simd::fmadd(k, step1, l1_0),
                            simd::fmadd(k, step2, l2_0), n);
         counts.passed += n.passed;
     });
@@ -434,7 +446,7 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
 
 // A folded clipped polygon (see FoldedPolygon), pixel by pixel as the
 // reference draws it: each covered pixel in lane 0 of its piece.
-template <class P, DepthFunc Func>
+template <class P>
 inline void rasterize_folded(const typename P::Uniforms& u, const FoldedPolygon& f, const Triangle& attrs,
                              const RasterState& s, const BandTarget& bt, ShadeCounts& counts) {
     constexpr int V = varying_count_of<P>;
@@ -451,7 +463,7 @@ inline void rasterize_folded(const typename P::Uniforms& u, const FoldedPolygon&
         program_planes<P>(t, e, piece.area, s, p);
         const double l1 = double(e[1](px, py)) / double(piece.area), l2 = double(e[2](px, py)) / double(piece.area);
         ++counts.fragments;
-        shade<P, Func>(u, bt, s, p, rows_at(bt, memory_row(bt.height, py)), px, py, M::first(1), F::set1(float(l1)),
+        shade<P>(u, bt, s, p, rows_at(bt, memory_row(bt.height, py)), px, py, M::first(1), F::set1(float(l1)),
                        F::set1(float(l2)), counts);
     });
 }
@@ -466,33 +478,31 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
     const std::size_t bin_size = ch.bins[band].size();
     const bool perspective = draw.raster.interpolation == Interpolation::perspective;
     const bool ccw_front = draw.front_face == FrontFace::ccw;
-    with_depth_func(draw.raster, [&](auto func) {
-        constexpr DepthFunc Func = decltype(func)::value;
-        for (std::size_t n = 0; n < bin_size; ++n) {
-            const std::uint32_t entry = bin[n];
-            const TriRecord rec = binned(ch, draw.indices, entry);
-            const std::uint32_t kind = rec.flags & 3u;
-            Triangle t;
-            t.primitive = kind == record_mesh ? std::uint32_t(ch.begin + (entry >> 8)) : rec.primitive;
-            // Mesh entries are counter-clockwise when their provoking slot is 2 (as given).
-            const bool cw = kind == record_mesh ? (rec.flags >> 2 & 3u) != 2 : (rec.flags & record_cw) != 0;
-            t.front_facing = cw != ccw_front;
-            t.provoking = int(rec.flags >> 2 & 3u);
-            if (kind == record_folded) {
-                rasterize_folded<P, Func>(u, ch.folds[rec.v[0]], t, draw.raster, bt, counts);
-                continue;
-            }
-            const VertexArrays& s = kind == record_pool ? ch.pool : draw.vertices;
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t j = rec.v[k];
-                const PackedVertex& pv = s.v[j];
-                t.x[k] = pv.x, t.y[k] = pv.y, t.z[k] = pv.z, t.inv_w[k] = perspective ? pv.inv_w : 1.0f;
-                const float* vary = s.varyings.data() + std::size_t(j) * std::size_t(V);
-                for (int q = 0; q < V; ++q) t.v[k][q] = vary[q];
-            }
-            rasterize<P, Func>(u, t, draw.raster, bt, counts);
+    for (std::size_t n = 0; n < bin_size; ++n) {
+        const std::uint32_t entry = bin[n];
+        const TriRecord rec = binned(ch, draw.indices, entry);
+        const std::uint32_t kind = rec.flags & 3u;
+        Triangle t;
+        t.primitive = kind == record_mesh ? std::uint32_t(ch.begin + (entry >> 8)) : rec.primitive;
+        // Mesh entries are counter-clockwise when their provoking slot is 2 (as given).
+        const bool cw = kind == record_mesh ? (rec.flags >> 2 & 3u) != 2 : (rec.flags & record_cw) != 0;
+        t.front_facing = cw != ccw_front;
+        t.provoking = int(rec.flags >> 2 & 3u);
+        t.flat_mask = draw.program_flat;
+        if (kind == record_folded) {
+            rasterize_folded<P>(u, ch.folds[rec.v[0]], t, draw.raster, bt, counts);
+            continue;
         }
-    });
+        const VertexArrays& s = kind == record_pool ? ch.pool : draw.vertices;
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t j = rec.v[k];
+            const PackedVertex& pv = s.v[j];
+            t.x[k] = pv.x, t.y[k] = pv.y, t.z[k] = pv.z, t.inv_w[k] = perspective ? pv.inv_w : 1.0f;
+            const float* vary = s.varyings.data() + std::size_t(j) * std::size_t(V);
+            for (int q = 0; q < V; ++q) t.v[k][q] = vary[q];
+        }
+        rasterize<P>(u, t, draw.raster, bt, counts);
+    }
 }
 
 template <class P> inline std::uint32_t vertex_stage(FastDraw& d, std::size_t begin, std::size_t end) {
@@ -589,6 +599,7 @@ template <class P>
 inline constexpr scanrast::detail::ProgramKernels program_kernels{simd::width,
                                                                   varying_count_of<P>,
                                                                   std::data(P::varyings),
+                                                                  scanrast::detail::shading_from_options<P>,
                                                                   &program_detail::vertex_stage<P>,
                                                                   &program_detail::draw_band<P>,
                                                                   &reference_vertex<P>,
