@@ -344,7 +344,7 @@ SCANRAST_LANE_INLINE void shade(const typename P::Uniforms& u, const BandTarget&
     in.inv_q = any_smooth && p.perspective ? simd::rcp(plane_at(p.q, l1, l2)) : F::set1(1.0f);
     for (int k = 0; k < V; ++k) {
         const std::size_t j = std::size_t(k);
-        in.varying[j] = is_flat<P>(p, k)                                      ? p.flat[j]
+        in.varying[j] = is_flat<P>(p, k)                                       ? p.flat[j]
                         : P::varyings[j] == Qualifier::smooth && p.perspective ? plane_at(p.v[j], l1, l2) * in.inv_q
                                                                                : plane_at(p.v[j], l1, l2);
     }
@@ -438,8 +438,7 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
         const RasterState ls = s;
         ShadeCounts n;
         for (int x = span.x0 - lead; x < span.x1; x += N, k = k + lanes, cover = M::first(span.x1 - x))
-            shade<P>(u, lbt, ls, lp, r, x, span.y, cover, simd::fmadd(k, step1, l1_0),
-                           simd::fmadd(k, step2, l2_0), n);
+            shade<P>(u, lbt, ls, lp, r, x, span.y, cover, simd::fmadd(k, step1, l1_0), simd::fmadd(k, step2, l2_0), n);
         counts.passed += n.passed;
     });
 }
@@ -464,7 +463,7 @@ inline void rasterize_folded(const typename P::Uniforms& u, const FoldedPolygon&
         const double l1 = double(e[1](px, py)) / double(piece.area), l2 = double(e[2](px, py)) / double(piece.area);
         ++counts.fragments;
         shade<P>(u, bt, s, p, rows_at(bt, memory_row(bt.height, py)), px, py, M::first(1), F::set1(float(l1)),
-                       F::set1(float(l2)), counts);
+                 F::set1(float(l2)), counts);
     });
 }
 
