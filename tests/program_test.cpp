@@ -201,6 +201,44 @@ TEST_CASE("a fragment sees its triangle's index in the draw and whether it faces
         }
 }
 
+TEST_CASE("Options::shading flat makes a shading_from_options program's varyings flat, derivatives 0") {
+    const Mesh m = test_quad();
+    std::vector<float> provoking;  // u of each triangle's last vertex
+    for (std::size_t i = 2; i < m.indices.size(); i += 3) provoking.push_back(m.texcoords[m.indices[i]].x);
+    ProbeUniforms u;
+    u.mvp = camera(40, 40, 0.8f, 2.0f);
+    for (const Path path : {Path::reference, Path::fast})
+        for (const Shading shading : {Shading::flat, Shading::gouraud}) {
+            CAPTURE(int(path));
+            CAPTURE(int(shading));
+            Options o;
+            o.path = path;
+            o.cull = CullMode::none;
+            o.shading = shading;
+            FramebufferF fb(40, 40);
+            fb.clear({0, 0, 0, -1});
+            draw(fb, m, u, o);
+            int covered = 0, flat = 0, zero_derivatives = 0;
+            for (int y = 0; y < 40; ++y)
+                for (int x = 0; x < 40; ++x) {
+                    const glm::vec4 c = fb.read(x, y);
+                    if (c.a < 0.0f) continue;
+                    ++covered;
+                    const auto tri = std::size_t(std::lround(c.a - 1000.0f));
+                    flat += tri < provoking.size() && c.r == provoking[tri];
+                    zero_derivatives += c.g == 0.0f && c.b == 0.0f;
+                }
+            CHECK(covered > 300);
+            if (shading == Shading::flat) {
+                CHECK(flat == covered);
+                CHECK(zero_derivatives == covered);
+            } else {
+                CHECK(flat < covered / 2);
+                CHECK(zero_derivatives == 0);
+            }
+        }
+}
+
 TEST_CASE("a discarded fragment writes neither colour nor depth") {
     const Mesh m = test_quad();
     VariedUniforms front;

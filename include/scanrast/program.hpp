@@ -93,17 +93,25 @@ template <class L, int N> struct VertexOut {
 // the draw (clipped pieces keep their triangle's). ddx(in, k) and
 // ddy(in, k) are the exact screen-space derivatives of varying k, from its
 // interpolation planes (not differences of neighbouring pixels).
+namespace detail {
+// What ddx and ddy read of a triangle: per pixel in x and in y, the
+// gradient of each varying's interpolation plane (its numerator over
+// q = 1/w for smooth ones) and of q's, and each varying's qualifier as
+// drawn (flat for all where Options make the draw flat).
+struct Gradients {
+    float plane_dx[max_varyings], plane_dy[max_varyings];
+    float q_dx = 0.0f, q_dy = 0.0f;
+    Qualifier qualifier[max_varyings];
+};
+}  // namespace detail
+
 template <class L, int N> struct FragmentIn {
     typename L::F varying[detail::slots(N)];
     typename L::F x, y, z;
     bool front_facing = true;
     std::uint32_t primitive = 0;
-    // For ddx and ddy: per pixel in x and in y, the gradient of each
-    // varying's interpolation plane (its numerator over q = 1/w for smooth
-    // ones) and of q's, and 1/q at each lane.
-    float plane_dx[detail::slots(N)], plane_dy[detail::slots(N)];
-    float q_dx = 0.0f, q_dy = 0.0f;
-    Qualifier qualifier[detail::slots(N)];
+    // For ddx and ddy: the triangle's gradients, and 1/q at each lane.
+    const detail::Gradients* gradients = nullptr;
     typename L::F inv_q;
 };
 
@@ -130,8 +138,8 @@ namespace detail {
 // then rounded to float), with what ddx and ddy need (see FragmentIn).
 struct ReferenceFragment {
     float varying[max_varyings];
-    float plane_dx[max_varyings], plane_dy[max_varyings];
-    float q_dx = 0.0f, q_dy = 0.0f, inv_q = 1.0f;
+    Gradients gradients;
+    float inv_q = 1.0f;
     float x = 0.0f, y = 0.0f, z = 0.0f;  // pixel centre, window depth
     bool front_facing = true;
     std::uint32_t primitive = 0;

@@ -145,26 +145,29 @@ struct ProgramShader {
             q[i] = perspective ? double(t.inv_w[i]) : 1.0;
         }
         const double qsum = l[0] * q[0] + l[1] * q[1] + l[2] * q[2];
-        in.q_dx = perspective ? float(lx[0] * q[0] + lx[1] * q[1] + lx[2] * q[2]) : 0.0f;
-        in.q_dy = perspective ? float(ly[0] * q[0] + ly[1] * q[1] + ly[2] * q[2]) : 0.0f;
+        Gradients& g = in.gradients;
+        g.q_dx = perspective ? float(lx[0] * q[0] + lx[1] * q[1] + lx[2] * q[2]) : 0.0f;
+        g.q_dy = perspective ? float(ly[0] * q[0] + ly[1] * q[1] + ly[2] * q[2]) : 0.0f;
         in.inv_q = perspective ? float(1.0 / qsum) : 1.0f;
         for (int k = 0; k < kernels->varying_count; ++k) {
             const std::size_t j = std::size_t(k);
             const double a[3] = {v[0].varyings[j], v[1].varyings[j], v[2].varyings[j]};
-            switch (flat >> k & 1u ? Qualifier::flat : kernels->qualifiers[j]) {
+            const Qualifier qual = flat >> k & 1u ? Qualifier::flat : kernels->qualifiers[j];
+            g.qualifier[j] = qual;
+            switch (qual) {
                 case Qualifier::flat:
                     in.varying[j] = v[0].varyings[j];
-                    in.plane_dx[j] = in.plane_dy[j] = 0.0f;
+                    g.plane_dx[j] = g.plane_dy[j] = 0.0f;
                     break;
                 case Qualifier::noperspective:
                     in.varying[j] = float(l[0] * a[0] + l[1] * a[1] + l[2] * a[2]);
-                    in.plane_dx[j] = float(lx[0] * a[0] + lx[1] * a[1] + lx[2] * a[2]);
-                    in.plane_dy[j] = float(ly[0] * a[0] + ly[1] * a[1] + ly[2] * a[2]);
+                    g.plane_dx[j] = float(lx[0] * a[0] + lx[1] * a[1] + lx[2] * a[2]);
+                    g.plane_dy[j] = float(ly[0] * a[0] + ly[1] * a[1] + ly[2] * a[2]);
                     break;
                 case Qualifier::smooth:  // the plane of a q (q = 1/w, or 1 screen-linear), over q's plane
                     in.varying[j] = float(f.weights[0] * a[0] + f.weights[1] * a[1] + f.weights[2] * a[2]);
-                    in.plane_dx[j] = float(lx[0] * q[0] * a[0] + lx[1] * q[1] * a[1] + lx[2] * q[2] * a[2]);
-                    in.plane_dy[j] = float(ly[0] * q[0] * a[0] + ly[1] * q[1] * a[1] + ly[2] * q[2] * a[2]);
+                    g.plane_dx[j] = float(lx[0] * q[0] * a[0] + lx[1] * q[1] * a[1] + lx[2] * q[2] * a[2]);
+                    g.plane_dy[j] = float(ly[0] * q[0] * a[0] + ly[1] * q[1] * a[1] + ly[2] * q[2] * a[2]);
                     break;
             }
         }

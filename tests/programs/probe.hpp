@@ -1,9 +1,11 @@
 // A test program (no include guard, see varied.hpp) that writes what a
 // fragment sees into an RGBA32F target: the smooth varying u, its exact
-// derivatives, and the primitive index plus 1000 where front facing.
+// derivatives, and the primitive index plus 1000 where front facing. Its
+// varying is flat where Options::shading is flat (shading_from_options).
 struct Probe {
     using Uniforms = ProbeUniforms;
     static constexpr scanrast::Qualifier varyings[] = {scanrast::Qualifier::smooth};
+    static constexpr bool shading_from_options = true;
     template <class L>
     static void vertex(const Uniforms& u, const scanrast::VertexIn<L>& in, scanrast::VertexOut<L, 1>& out) {
         transform_point(u.mvp, in.position, out.position);

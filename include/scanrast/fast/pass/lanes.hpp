@@ -125,9 +125,9 @@ inline I as_int(F a) { return {_mm512_castps_si512(a.v)}; }
 inline F as_float(I a) { return {_mm512_castsi512_ps(a.v)}; }
 // RGBA8 pixels (r | g << 8 | b << 16 | 255 << 24) from int lanes, each
 // channel saturated to [0, 255].
-SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
+SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b, I a) {
     // Within each 128-bit lane: bytes r0-3 b0-3 g0-3 a0-3, then reordered by pixel.
-    const __m512i rb = _mm512_packs_epi32(r.v, b.v), ga = _mm512_packs_epi32(g.v, _mm512_set1_epi32(255));
+    const __m512i rb = _mm512_packs_epi32(r.v, b.v), ga = _mm512_packs_epi32(g.v, a.v);
     const __m512i order = _mm512_broadcast_i32x4(_mm_setr_epi8(0, 8, 4, 12, 1, 9, 5, 13, 2, 10, 6, 14, 3, 11, 7, 15));
     return {_mm512_shuffle_epi8(_mm512_packus_epi16(rb, ga), order)};
 }
@@ -334,9 +334,9 @@ inline I truncate_to_int(F a) { return {_mm256_cvttps_epi32(a.v)}; }
 inline F to_float(I a) { return {_mm256_cvtepi32_ps(a.v)}; }
 inline I as_int(F a) { return {_mm256_castps_si256(a.v)}; }
 inline F as_float(I a) { return {_mm256_castsi256_ps(a.v)}; }
-SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
+SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b, I a) {
     // Within each 128-bit lane: bytes r0-3 b0-3 g0-3 a0-3, then reordered by pixel.
-    const __m256i rb = _mm256_packs_epi32(r.v, b.v), ga = _mm256_packs_epi32(g.v, _mm256_set1_epi32(255));
+    const __m256i rb = _mm256_packs_epi32(r.v, b.v), ga = _mm256_packs_epi32(g.v, a.v);
     const __m256i order = _mm256_setr_epi8(0, 8, 4, 12, 1, 9, 5, 13, 2, 10, 6, 14, 3, 11, 7, 15, 0, 8, 4, 12, 1, 9, 5,
                                            13, 2, 10, 6, 14, 3, 11, 7, 15);
     return {_mm256_shuffle_epi8(_mm256_packus_epi16(rb, ga), order)};
@@ -495,10 +495,10 @@ inline I max(I a, I b) {
 }
 inline I truncate_to_int(F a) { return {_mm_cvttps_epi32(a.v)}; }
 inline F to_float(I a) { return {_mm_cvtepi32_ps(a.v)}; }
-SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
+SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b, I a) {
     // Bytes r0-3 b0-3 g0-3 a0-3 (saturating packs), then interleaved by
     // pixel with two unpacks (SSE2 has no byte shuffle).
-    const __m128i x = _mm_packus_epi16(_mm_packs_epi32(r.v, b.v), _mm_packs_epi32(g.v, _mm_set1_epi32(255)));
+    const __m128i x = _mm_packus_epi16(_mm_packs_epi32(r.v, b.v), _mm_packs_epi32(g.v, a.v));
     const __m128i y = _mm_unpacklo_epi8(x, _mm_srli_si128(x, 8));  // r0 g0 r1 g1 .. b0 a0 b1 a1 ..
     return {_mm_unpacklo_epi16(y, _mm_srli_si128(y, 8))};
 }
@@ -629,9 +629,9 @@ inline F as_float(I a) {
     std::memcpy(&f, &a.v, 4);
     return {f};
 }
-SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) {
+SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b, I a) {
     const auto sat = [](std::int32_t c) { return std::uint32_t(c < 0 ? 0 : c > 255 ? 255 : c); };
-    return {std::int32_t(sat(r.v) | sat(g.v) << 8 | sat(b.v) << 16 | 0xff000000u)};
+    return {std::int32_t(sat(r.v) | sat(g.v) << 8 | sat(b.v) << 16 | sat(a.v) << 24)};
 }
 SCANRAST_ROWS_INLINE void store_records8(const F (&rows)[8], void* dst) {
     SCANRAST_UNROLL
@@ -728,6 +728,9 @@ inline void load_int3(const std::int32_t* p, I& a, I& b, I& c) {
 }
 
 SCANRAST_ROWS_INLINE F clamp01(F a) { return min(max(a, F::set1(0.0f)), F::set1(1.0f)); }
+
+// Opaque pixels: alpha 255.
+SCANRAST_ROWS_INLINE I pack_rgba8(I r, I g, I b) { return pack_rgba8(r, g, b, I::set1(255)); }
 
 // 1/a and 1/sqrt(a) to about 1e-7 (one Newton step on the hardware
 // estimate), for normalising vectors and dividing colours, where that is

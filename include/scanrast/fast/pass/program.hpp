@@ -26,25 +26,24 @@ template <class P> inline constexpr int varying_count_of = int(std::size(P::vary
 // a smooth varying is a / q with a and q planes in the window position, so
 // d(a / q)/dx = (da/dx - (a / q) dq/dx) / q, the quotient rule; a
 // noperspective varying is a plane itself; a flat one is constant.
-template <int N> SCANRAST_LANE_INLINE simd::F ddx(const FragmentIn<Lanes, N>& in, int k) {
+template <int N>
+SCANRAST_LANE_INLINE simd::F derivative(const FragmentIn<Lanes, N>& in, int k, float plane_d, float q_d) {
     using simd::F;
     const std::size_t i = std::size_t(k);
-    switch (in.qualifier[i]) {
+    switch (in.gradients->qualifier[i]) {
         case Qualifier::flat: return F::set1(0.0f);
-        case Qualifier::noperspective: return F::set1(in.plane_dx[i]);
+        case Qualifier::noperspective: return F::set1(plane_d);
         case Qualifier::smooth: break;
     }
-    return (F::set1(in.plane_dx[i]) - in.varying[i] * F::set1(in.q_dx)) * in.inv_q;
+    return (F::set1(plane_d) - in.varying[i] * F::set1(q_d)) * in.inv_q;
+}
+template <int N> SCANRAST_LANE_INLINE simd::F ddx(const FragmentIn<Lanes, N>& in, int k) {
+    const scanrast::detail::Gradients& g = *in.gradients;
+    return derivative(in, k, g.plane_dx[std::size_t(k)], g.q_dx);
 }
 template <int N> SCANRAST_LANE_INLINE simd::F ddy(const FragmentIn<Lanes, N>& in, int k) {
-    using simd::F;
-    const std::size_t i = std::size_t(k);
-    switch (in.qualifier[i]) {
-        case Qualifier::flat: return F::set1(0.0f);
-        case Qualifier::noperspective: return F::set1(in.plane_dy[i]);
-        case Qualifier::smooth: break;
-    }
-    return (F::set1(in.plane_dy[i]) - in.varying[i] * F::set1(in.q_dy)) * in.inv_q;
+    const scanrast::detail::Gradients& g = *in.gradients;
+    return derivative(in, k, g.plane_dy[std::size_t(k)], g.q_dy);
 }
 
 // GLSL's fwidth: |ddx| + |ddy|, how much varying k changes from one pixel
@@ -134,15 +133,16 @@ struct Triangle {
 };
 
 // Per-triangle planes of a program's rasterizer, over the barycentrics l1,
-// l2 of vertices 1 and 2 (as LanePlanes): z, q, each varying's (numerator
-// planes a q for smooth ones), and their gradients per pixel for ddx, ddy.
+// l2 of vertices 1 and 2 (as LanePlanes): z, q and each varying's (the
+// numerator plane a q for smooth ones), flat values, and the gradients per
+// pixel that ddx and ddy read and the span loop steps by.
 template <int V> struct ProgramPlanes {
-    Plane<F> z, q;
-    Plane<F> v[scanrast::detail::slots(V)];
-    F flat[scanrast::detail::slots(V)];
+    Plane<float> z, q, v[scanrast::detail::slots(V)];
+    float z_dx;
+    float flat[scanrast::detail::slots(V)];
     std::uint32_t flat_mask;  // the Triangle's
     bool perspective;
-    FragmentIn<Lanes, V> in;  // the per-triangle part of every fragment's input
+    scanrast::detail::Gradients gradients;
 };
 
 // Whether varying k is flat: by its qualifier, or, for a program that
@@ -152,6 +152,12 @@ template <class P, int V> SCANRAST_LANE_INLINE bool is_flat(const ProgramPlanes<
     if constexpr (scanrast::detail::shading_from_options<P>) return (p.flat_mask >> k & 1u) != 0;
     return false;
 }
+template <class P>
+inline constexpr bool any_smooth = [] {
+    for (const Qualifier q : P::varyings)
+        if (q == Qualifier::smooth) return true;
+    return false;
+}();
 
 template <class P, int V = varying_count_of<P>>
 SCANRAST_LANE_INLINE void program_planes(const Triangle& t, const EdgeFunction (&e)[3], std::int64_t area,
@@ -161,32 +167,34 @@ SCANRAST_LANE_INLINE void program_planes(const Triangle& t, const EdgeFunction (
     float q[3];
     SCANRAST_UNROLL
     for (int i = 0; i < 3; ++i) q[i] = p.perspective ? t.inv_w[i] : 1.0f;
-    const Plane<float> zp = plane_of(t.z[0], t.z[1], t.z[2]), qp = plane_of(q[0], q[1], q[2]);
-    p.z = broadcast(zp), p.q = broadcast(qp);
+    p.z = plane_of(t.z[0], t.z[1], t.z[2]), p.q = plane_of(q[0], q[1], q[2]);
     // Barycentrics per pixel: l_i = E_i / area, E_i steps by a in x, b in y.
     const double inv_area = 1.0 / double(area);
     const double l1x = double(e[1].a) * inv_area, l2x = double(e[2].a) * inv_area;
     const double l1y = double(e[1].b) * inv_area, l2y = double(e[2].b) * inv_area;
-    const auto gradient = [&](const Plane<float>& pl, double lx, double ly) { return pl.d1 * lx + pl.d2 * ly; };
-    p.in.q_dx = p.perspective ? float(gradient(qp, l1x, l2x)) : 0.0f;
-    p.in.q_dy = p.perspective ? float(gradient(qp, l1y, l2y)) : 0.0f;
-    p.in.front_facing = t.front_facing;
-    p.in.primitive = t.primitive;
+    const auto gradient = [&](const Plane<float>& pl, double lx, double ly) {
+        return float(double(pl.d1) * lx + double(pl.d2) * ly);
+    };
+    scanrast::detail::Gradients& g = p.gradients;
+    p.z_dx = gradient(p.z, l1x, l2x);
+    g.q_dx = p.perspective ? gradient(p.q, l1x, l2x) : 0.0f;
+    g.q_dy = p.perspective ? gradient(p.q, l1y, l2y) : 0.0f;
     for (int k = 0; k < V; ++k) {
         const std::size_t j = std::size_t(k);
         const Qualifier qual = is_flat<P>(p, k) ? Qualifier::flat : P::varyings[j];
-        p.in.qualifier[j] = qual;
+        g.qualifier[j] = qual;
         const float a[3] = {t.v[0][j], t.v[1][j], t.v[2][j]};
         if (qual == Qualifier::flat) {
-            p.flat[j] = F::set1(a[t.provoking]);
-            p.in.plane_dx[j] = p.in.plane_dy[j] = 0.0f;
+            p.flat[j] = a[t.provoking];
+            p.v[j] = {a[t.provoking], 0.0f, 0.0f};
+            g.plane_dx[j] = g.plane_dy[j] = 0.0f;
             continue;
         }
+        p.flat[j] = 0.0f;
         const bool smooth = qual == Qualifier::smooth && p.perspective;
-        const Plane<float> pl = smooth ? numerator_plane(a, q) : plane_of(a[0], a[1], a[2]);
-        p.v[j] = broadcast(pl);
-        p.in.plane_dx[j] = float(gradient(pl, l1x, l2x));
-        p.in.plane_dy[j] = float(gradient(pl, l1y, l2y));
+        p.v[j] = smooth ? numerator_plane(a, q) : plane_of(a[0], a[1], a[2]);
+        g.plane_dx[j] = gradient(p.v[j], l1x, l2x);
+        g.plane_dy[j] = gradient(p.v[j], l1y, l2y);
     }
 }
 
@@ -239,24 +247,61 @@ SCANRAST_LANE_INLINE F unorm8_to_float(I byte) {
 #endif
 }
 
+// What a band's fragments are tested, blended and stored with, as scalars
+// made once per band. The loops keep it in locals: a vector store may
+// alias anything in memory, so state read through a pointer would be read
+// again after every store.
+struct PixelState {
+    PixelFormat format;
+    bool lanes;          // 8-bit pixels, 4-byte aligned: moved and blended in lanes
+    bool bgra;           // lanes: red in the third byte
+    bool plain;          // no blending, every channel written: the stored colour is not read
+    bool masked;         // some channel not written
+    std::uint32_t keep;  // masked: the bytes written, in the format's order
+    BlendMode blend;
+    ColourMask mask;
+    bool depth_test, depth_write;  // depth_test: and the target has depth
+    DepthFunc depth_func;
+};
+
+inline PixelState pixel_state(const BandTarget& bt, const RasterState& s) {
+    PixelState ps;
+    ps.format = bt.format;
+    ps.lanes = bt.format != PixelFormat::rgba32f && bt.colour_aligned;
+    ps.bgra = bt.format == PixelFormat::bgra8;
+    ps.plain = s.blend == BlendMode::none && s.colour_mask.all();
+    ps.masked = !s.colour_mask.all();
+    bool keep[4] = {s.colour_mask.r, s.colour_mask.g, s.colour_mask.b, s.colour_mask.a};
+    if (ps.bgra) std::swap(keep[0], keep[2]);
+    ps.keep = 0;
+    for (int i = 0; i < 4; ++i) ps.keep |= keep[i] ? 0xffu << (8 * i) : 0u;
+    ps.blend = s.blend;
+    ps.mask = s.colour_mask;
+    ps.depth_test = s.depth_test && bt.depth_pixels != nullptr;
+    ps.depth_write = s.depth_write;
+    ps.depth_func = s.depth_func;
+    return ps;
+}
+
 // The colour lanes c of the pixels in `m` (from pixel x of the row) into
 // the target: blended with what is stored and masked as blend.hpp says.
 // RGBA8 and BGRA8 rows whose pixels are 4-byte aligned are moved in lanes
 // (the blend equation in float lanes, rounded once); every other target
 // pixel by pixel through blend.hpp's write_fragment.
-SCANRAST_LANE_INLINE void store_fragment_colour(const BandTarget& bt, const RasterState& s, const Rows& r, int x,
-                                                bool whole, const F (&c)[4], M m) {
-    const bool eight_bit = bt.format != PixelFormat::rgba32f;
-    if (eight_bit && bt.colour_aligned) {
-        auto* p = reinterpret_cast<float*>(r.colour) + x;  // moved as float lanes: any bits
+SCANRAST_LANE_INLINE void store_fragment_colour(const PixelState& ps, std::byte* row, int x, bool whole,
+                                                const F (&c)[4], M m) {
+    if (ps.lanes) {
+        auto* p = reinterpret_cast<float*>(row) + x;  // moved as float lanes: any bits
         const F zero = F::set1(0.0f), one = F::set1(1.0f), k = F::set1(255.0f);
         F src[4], out[4];
         SCANRAST_UNROLL
         for (int i = 0; i < 4; ++i) src[i] = simd::min(simd::max(c[i], zero), one);  // NaN as 0
-        const bool plain = s.blend == BlendMode::none && s.colour_mask.all();
         I stored = I::set1(0);
-        F dst[4] = {zero, zero, zero, zero};
-        if (!plain) {
+        if (ps.plain) {
+            SCANRAST_UNROLL
+            for (int i = 0; i < 4; ++i) out[i] = src[i];
+        } else {
+            F dst[4];
             stored = simd::as_int(load_lanes(p, m, whole));
             SCANRAST_UNROLL
             for (int i = 0; i < 4; ++i) {
@@ -266,32 +311,24 @@ SCANRAST_LANE_INLINE void store_fragment_colour(const BandTarget& bt, const Rast
                                         : stored.shr<24>();
                 dst[i] = unorm8_to_float(byte & I::set1(0xff));
             }
-            if (bt.format == PixelFormat::bgra8) std::swap(dst[0], dst[2]);
+            if (ps.bgra) std::swap(dst[0], dst[2]);
+            // The blend equation as src x sf + dst x df (blend.hpp's table), the
+            // factors chosen once per vector rather than per channel.
+            const F sa = src[3];
+            F sf = one, df = zero;
+            if (ps.blend == BlendMode::alpha) sf = sa, df = one - sa;
+            if (ps.blend == BlendMode::premultiplied) df = one - sa;
+            if (ps.blend == BlendMode::additive) df = one;
+            const bool multiply = ps.blend == BlendMode::multiply;
+            SCANRAST_UNROLL
+            for (int i = 0; i < 4; ++i) out[i] = multiply ? src[i] * dst[i] : src[i] * sf + dst[i] * df;
         }
-        // The blend equation as src x sf + dst x df (blend.hpp's table), the
-        // factors chosen once per vector rather than per channel.
-        const F sa = src[3];
-        const bool multiply = s.blend == BlendMode::multiply;
-        F sf = one, df = zero;
-        if (s.blend == BlendMode::alpha) sf = sa, df = one - sa;
-        if (s.blend == BlendMode::premultiplied) df = one - sa;
-        if (s.blend == BlendMode::additive) df = one;
-        SCANRAST_UNROLL
-        for (int i = 0; i < 4; ++i) {
-            const F blended = multiply ? src[i] * dst[i] : src[i] * sf + dst[i] * df;
-            out[i] = simd::min(simd::max(blended, zero), one);
-        }
-        if (bt.format == PixelFormat::bgra8) std::swap(out[0], out[2]);
-        I px = simd::round_to_int(out[0] * k) | simd::round_to_int(out[1] * k).shl<8>() |
-               simd::round_to_int(out[2] * k).shl<16>() | simd::round_to_int(out[3] * k).shl<24>();
-        if (!s.colour_mask.all()) {
-            const ColourMask& cm = s.colour_mask;
-            bool keep[4] = {cm.r, cm.g, cm.b, cm.a};
-            if (bt.format == PixelFormat::bgra8) std::swap(keep[0], keep[2]);
-            std::uint32_t write = 0;
-            for (int i = 0; i < 4; ++i) write |= keep[i] ? 0xffu << (8 * i) : 0u;
-            px = (px & I::set1(std::int32_t(write))) | (stored & I::set1(std::int32_t(~write)));
-        }
+        if (ps.bgra) std::swap(out[0], out[2]);
+        // Every factor is at least 0 and src and dst lie in [0, 1], so each
+        // result lies in [0, 2]: the saturating packs clamp it to [0, 255].
+        I px = simd::pack_rgba8(simd::round_to_int(out[0] * k), simd::round_to_int(out[1] * k),
+                                simd::round_to_int(out[2] * k), simd::round_to_int(out[3] * k));
+        if (ps.masked) px = (px & I::set1(std::int32_t(ps.keep))) | (stored & I::set1(std::int32_t(~ps.keep)));
         store_lanes(reinterpret_cast<std::uint32_t*>(p), px, m, whole);
         return;
     }
@@ -299,57 +336,44 @@ SCANRAST_LANE_INLINE void store_fragment_colour(const BandTarget& bt, const Rast
     SCANRAST_UNROLL
     for (int i = 0; i < 4; ++i) c[i].store(cs[i]);
     const std::uint32_t bits = m.bits();
-    const std::size_t bytes = std::size_t(pixel_bytes(bt.format));
+    const std::size_t bytes = std::size_t(pixel_bytes(ps.format));
+    const BlendMode blend = ps.blend;
+    const ColourMask mask = ps.mask;
     const auto update = [&]<class Px>(Px px) {
         for (int i = 0; i < N; ++i) {
             if (!(bits >> i & 1u)) continue;
-            std::byte* at = r.colour + bytes * std::size_t(x + i);
+            std::byte* at = row + bytes * std::size_t(x + i);
             px = scanrast::detail::load_unaligned<Px>(at);
-            write_fragment(px, glm::vec4(cs[0][i], cs[1][i], cs[2][i], cs[3][i]), s.blend, s.colour_mask);
+            write_fragment(px, glm::vec4(cs[0][i], cs[1][i], cs[2][i], cs[3][i]), blend, mask);
             scanrast::detail::store_unaligned(at, px);
         }
     };
-    switch (bt.format) {
+    switch (ps.format) {
         case PixelFormat::rgba8: return update(Rgba8{});
         case PixelFormat::bgra8: return update(Bgra8{});
         case PixelFormat::rgba32f: return update(glm::vec4{});
     }
 }
 
-// The pixels of `cover` from pixel x of window row py (barycentrics l1, l2):
-// depth test, the fragment function, discard, depth write, colour store.
-template <class P, int V = varying_count_of<P>>
-SCANRAST_LANE_INLINE void shade(const typename P::Uniforms& u, const BandTarget& bt, const RasterState& s,
-                                ProgramPlanes<V>& p, const Rows& r, int x, int py, M cover, F l1, F l2,
-                                ShadeCounts& counts) {
-    const F z = simd::clamp01(plane_at(p.z, l1, l2));
+// The pixels of `cover` from pixel x of a row (fragment input `in`, its y
+// set): depth test at depth z, then the varyings (`interpolate(in)` sets
+// in.varying and in.inv_q, only where some pixel passed), the fragment
+// function, discard, depth write, colour store. Returns the pixels written.
+template <class P, int V, class Interpolate>
+SCANRAST_LANE_INLINE unsigned shade(const typename P::Uniforms& u, const PixelState& ps, FragmentIn<Lanes, V>& in,
+                                    const Rows& r, int x, M cover, F z, Interpolate&& interpolate) {
     M pass = cover;
-    const bool test = s.depth_test && r.depth_bytes;
     const bool whole = blend_whole_vectors && cover.all();
     F stored = z;
-    if (test) {
+    if (ps.depth_test) {
         stored = load_depth(r, x, cover, whole);
         // One instance per program and pass (its size multiplies with each), so
         // the depth function is the state's, chosen per vector.
-        pass = pass & depth_pass<depth_func_of_state>(z, stored, s.depth_func);
-        if (!pass.any()) return;
+        pass = pass & depth_pass<depth_func_of_state>(z, stored, ps.depth_func);
+        if (!pass.any()) return 0;
     }
-    FragmentIn<Lanes, V>& in = p.in;
-    constexpr bool any_smooth = [] {
-        for (const Qualifier q : P::varyings)
-            if (q == Qualifier::smooth) return true;
-        return false;
-    }();
-    // 1/q for perspective-correct varyings and their derivatives (none to divide: none needed).
-    in.inv_q = any_smooth && p.perspective ? simd::rcp(plane_at(p.q, l1, l2)) : F::set1(1.0f);
-    for (int k = 0; k < V; ++k) {
-        const std::size_t j = std::size_t(k);
-        in.varying[j] = is_flat<P>(p, k)                                       ? p.flat[j]
-                        : P::varyings[j] == Qualifier::smooth && p.perspective ? plane_at(p.v[j], l1, l2) * in.inv_q
-                                                                               : plane_at(p.v[j], l1, l2);
-    }
+    interpolate(in);
     in.x = F::ramp() + F::set1(float(x) + 0.5f);
-    in.y = F::set1(float(py) + 0.5f);
     in.z = z;
     FragmentOut<Lanes> out;
     SCANRAST_UNROLL
@@ -357,19 +381,46 @@ SCANRAST_LANE_INLINE void shade(const typename P::Uniforms& u, const BandTarget&
     out.discard = M::first(0);
     P::template fragment<Lanes>(u, in, out);
     pass = pass & ~out.discard;
-    if (!pass.any()) return;
-    counts.passed += unsigned(std::popcount(pass.bits()));
-    if (test && s.depth_write) store_depth(r, x, z, pass, whole, stored);
-    store_fragment_colour(bt, s, r, x, whole, out.colour, pass);
+    if (!pass.any()) return 0;
+    if (ps.depth_test && ps.depth_write) store_depth(r, x, z, pass, whole, stored);
+    store_fragment_colour(ps, r.colour, x, whole, out.colour, pass);
+    return unsigned(std::popcount(pass.bits()));
+}
+
+// in.varying and in.inv_q from the planes' values at the lanes, `at(0)` q's
+// and `at(1 + k)` varying k's (not asked for flat varyings).
+template <class P, int V, class At>
+SCANRAST_LANE_INLINE void interpolate_varyings(const ProgramPlanes<V>& p, const F (&flat)[scanrast::detail::slots(V)],
+                                               FragmentIn<Lanes, V>& in, At&& at) {
+    in.inv_q = any_smooth<P> && p.perspective ? simd::rcp(at(0)) : F::set1(1.0f);
+    SCANRAST_UNROLL
+    for (int k = 0; k < V; ++k) {
+        const std::size_t j = std::size_t(k);
+        if (is_flat<P>(p, k))
+            in.varying[j] = flat[j];
+        else if (P::varyings[j] == Qualifier::smooth && p.perspective)
+            in.varying[j] = at(1 + k) * in.inv_q;
+        else
+            in.varying[j] = at(1 + k);
+    }
+}
+
+// The fragment input shared by a triangle's pixels.
+template <int V>
+SCANRAST_LANE_INLINE void triangle_input(const Triangle& t, const ProgramPlanes<V>& p, FragmentIn<Lanes, V>& in) {
+    in.front_facing = t.front_facing;
+    in.primitive = t.primitive;
+    in.gradients = &p.gradients;
 }
 
 // One triangle into the rows of one band: every pixel of its box in lanes
 // when its edge values fit int32 (as rasterize_band_impl), else each row's
-// exact span (row_span) walked in lanes.
+// exact span (row_span) walked in lanes, every plane stepped along it.
 template <class P>
-inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const RasterState& s, const BandTarget& bt,
-                      ShadeCounts& counts) {
+inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const RasterState& s, const PixelState& state,
+                      const BandTarget& bt, ShadeCounts& counts) {
     constexpr int V = varying_count_of<P>;
+    constexpr std::size_t S = scanrast::detail::slots(V);
     EdgeFunction e[3];
     SCANRAST_UNROLL
     for (int i = 0; i < 3; ++i) {
@@ -387,8 +438,18 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
     if (box.empty()) return;
     ProgramPlanes<V> p;
     program_planes<P>(t, e, area, s, p);
-    const F inv_area = F::set1(float(1.0 / double(area)));
+    F flat[S];
+    SCANRAST_UNROLL
+    for (std::size_t k = 0; k < std::size_t(V); ++k) flat[k] = F::set1(p.flat[k]);
     if (xmax - xmin <= small_triangle_extent && ymax - ymin <= small_triangle_extent) {
+        const PixelState ps = state;
+        const F inv_area = F::set1(float(1.0 / double(area)));
+        const Plane<F> z = broadcast(p.z), q = broadcast(p.q);
+        Plane<F> v[S];
+        SCANRAST_UNROLL
+        for (std::size_t k = 0; k < std::size_t(V); ++k) v[k] = broadcast(p.v[k]);
+        FragmentIn<Lanes, V> in;
+        triangle_input(t, p, in);
         std::int32_t step_x[3], step_y[3], row0[3];
         SCANRAST_UNROLL
         for (int i = 0; i < 3; ++i) {
@@ -396,9 +457,11 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
             row0[i] = std::int32_t(e[i](box.x0, box.y0) + e[i].bias);
         }
         const I zero = I::set1(0);
+        unsigned passed = 0;
         for (int py = box.y0; py < box.y1; ++py) {
             const std::int32_t dy = py - box.y0;
             const Rows r = rows_at(bt, memory_row(bt.height, py));
+            in.y = F::set1(float(py) + 0.5f);
             I ev[3];
             SCANRAST_UNROLL
             for (int i = 0; i < 3; ++i) ev[i] = I::set1(row0[i] + step_y[i] * dy) + I::ramp() * I::set1(step_x[i]);
@@ -408,38 +471,63 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
                     const F l1 = simd::to_float(ev[1] - I::set1(std::int32_t(e[1].bias))) * inv_area;
                     const F l2 = simd::to_float(ev[2] - I::set1(std::int32_t(e[2].bias))) * inv_area;
                     counts.fragments += unsigned(std::popcount(cover.bits()));
-                    shade<P>(u, bt, s, p, r, x, py, cover, l1, l2, counts);
+                    passed += shade<P>(
+                        u, ps, in, r, x, cover, simd::clamp01(plane_at(z, l1, l2)), [&](FragmentIn<Lanes, V>& f) {
+                            interpolate_varyings<P>(p, flat, f,
+                                                    [&](int i) { return plane_at(i == 0 ? q : v[i - 1], l1, l2); });
+                        });
                 }
                 SCANRAST_UNROLL
                 for (int i = 0; i < 3; ++i) ev[i] = ev[i] + I::set1(step_x[i] * N);
             }
         }
+        counts.passed += passed;
         return;
     }
+    // Spans: z, q and each varying evaluated in double at the span's first
+    // pixel (as shade_spans), then stepped by its gradient per pixel.
+    constexpr int A = 2 + V;  // z, q, the varyings
     const double inv = 1.0 / double(area);
-    const F step1 = F::set1(float(double(e[1].a) * inv)), step2 = F::set1(float(double(e[2].a) * inv));
-    const F lanes = F::set1(float(N));
+    float step[A];
+    step[0] = p.z_dx, step[1] = p.gradients.q_dx;
+    for (int k = 0; k < V; ++k) step[2 + k] = p.gradients.plane_dx[k];
     for_each_span(span_setup(e, box), [&](const Span& span) {
+        // The span's state in locals: for_each_span's lambda is a function of
+        // its own, which reads what it captured through pointers.
+        const PixelState ps = state;
+        const ProgramPlanes<V> lp = p;
         const Rows r = rows_at(bt, memory_row(bt.height, span.y));
-        const F l1_0 = F::set1(float(double(e[1](span.x0, span.y)) * inv));
-        const F l2_0 = F::set1(float(double(e[2](span.x0, span.y)) * inv));
+        const double l1 = double(e[1](span.x0, span.y)) * inv, l2 = double(e[2](span.x0, span.y)) * inv;
+        const auto start = [&](const Plane<float>& pl) {
+            return float(double(pl.base) + l1 * double(pl.d1) + l2 * double(pl.d2));
+        };
+        F at[A], dx[A], lflat[S];
+        at[0] = F::set1(start(lp.z)), at[1] = F::set1(start(lp.q));
+        SCANRAST_UNROLL
+        for (int k = 0; k < V; ++k) at[2 + k] = F::set1(start(lp.v[k]));
+        SCANRAST_UNROLL
+        for (int a = 0; a < A; ++a) dx[a] = F::set1(step[a]);
+        SCANRAST_UNROLL
+        for (std::size_t k = 0; k < std::size_t(V); ++k) lflat[k] = flat[k];
+        FragmentIn<Lanes, V> in;
+        triangle_input(t, lp, in);
+        in.y = F::set1(float(span.y) + 0.5f);
         counts.fragments += std::uint64_t(span.x1 - span.x0);
         // Vectors start at pixels whose address is a multiple of the vector's
         // size (as shade_spans): no store splits a cache line.
-        const int lead =
-            int(reinterpret_cast<std::uintptr_t>(r.colour + std::ptrdiff_t(span.x0) * pixel_bytes(bt.format)) /
-                std::uintptr_t(pixel_bytes(bt.format)) % unsigned(N));
+        const int bytes = pixel_bytes(ps.format);
+        const int lead = int(reinterpret_cast<std::uintptr_t>(r.colour + std::ptrdiff_t(span.x0) * bytes) /
+                             std::uintptr_t(bytes) % unsigned(N));
+        const F lanes = F::set1(float(N));
         F k = F::ramp() - F::set1(float(lead));  // each lane's distance from the span's first pixel
         M cover = M::first(span.x1 - span.x0 + lead) & ~M::first(lead);
-        // The span's state in locals: the pixel stores (vector stores, which
-        // may alias anything) would otherwise make every vector reload it.
-        ProgramPlanes<V> lp = p;
-        const BandTarget lbt = bt;
-        const RasterState ls = s;
-        ShadeCounts n;
+        unsigned passed = 0;
         for (int x = span.x0 - lead; x < span.x1; x += N, k = k + lanes, cover = M::first(span.x1 - x))
-            shade<P>(u, lbt, ls, lp, r, x, span.y, cover, simd::fmadd(k, step1, l1_0), simd::fmadd(k, step2, l2_0), n);
-        counts.passed += n.passed;
+            passed += shade<P>(
+                u, ps, in, r, x, cover, simd::clamp01(simd::fmadd(k, dx[0], at[0])), [&](FragmentIn<Lanes, V>& f) {
+                    interpolate_varyings<P>(lp, lflat, f, [&](int i) { return simd::fmadd(k, dx[1 + i], at[1 + i]); });
+                });
+        counts.passed += passed;
     });
 }
 
@@ -447,8 +535,9 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
 // reference draws it: each covered pixel in lane 0 of its piece.
 template <class P>
 inline void rasterize_folded(const typename P::Uniforms& u, const FoldedPolygon& f, const Triangle& attrs,
-                             const RasterState& s, const BandTarget& bt, ShadeCounts& counts) {
+                             const RasterState& s, const PixelState& ps, const BandTarget& bt, ShadeCounts& counts) {
     constexpr int V = varying_count_of<P>;
+    constexpr std::size_t S = scanrast::detail::slots(V);
     for_each_folded_pixel(f, bt.clip, [&](const TriangleSetup& piece, int px, int py) {
         Triangle t = attrs;
         for (int k = 0; k < 3; ++k) {
@@ -460,10 +549,20 @@ inline void rasterize_folded(const typename P::Uniforms& u, const FoldedPolygon&
         for (int i = 0; i < 3; ++i) e[i] = piece.edges[std::size_t(i)];
         ProgramPlanes<V> p;
         program_planes<P>(t, e, piece.area, s, p);
-        const double l1 = double(e[1](px, py)) / double(piece.area), l2 = double(e[2](px, py)) / double(piece.area);
+        F flat[S];
+        for (std::size_t k = 0; k < std::size_t(V); ++k) flat[k] = F::set1(p.flat[k]);
+        const float l1 = float(double(e[1](px, py)) / double(piece.area)),
+                    l2 = float(double(e[2](px, py)) / double(piece.area));
+        const auto at = [&](const Plane<float>& pl) { return plane_at(broadcast(pl), F::set1(l1), F::set1(l2)); };
+        FragmentIn<Lanes, V> in;
+        triangle_input(t, p, in);
+        in.y = F::set1(float(py) + 0.5f);
         ++counts.fragments;
-        shade<P>(u, bt, s, p, rows_at(bt, memory_row(bt.height, py)), px, py, M::first(1), F::set1(float(l1)),
-                 F::set1(float(l2)), counts);
+        counts.passed +=
+            shade<P>(u, ps, in, rows_at(bt, memory_row(bt.height, py)), px, M::first(1), simd::clamp01(at(p.z)),
+                     [&](FragmentIn<Lanes, V>& fi) {
+                         interpolate_varyings<P>(p, flat, fi, [&](int i) { return at(i == 0 ? p.q : p.v[i - 1]); });
+                     });
     });
 }
 
@@ -477,6 +576,7 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
     const std::size_t bin_size = ch.bins[band].size();
     const bool perspective = draw.raster.interpolation == Interpolation::perspective;
     const bool ccw_front = draw.front_face == FrontFace::ccw;
+    const PixelState ps = pixel_state(bt, draw.raster);
     for (std::size_t n = 0; n < bin_size; ++n) {
         const std::uint32_t entry = bin[n];
         const TriRecord rec = binned(ch, draw.indices, entry);
@@ -489,7 +589,7 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
         t.provoking = int(rec.flags >> 2 & 3u);
         t.flat_mask = draw.program_flat;
         if (kind == record_folded) {
-            rasterize_folded<P>(u, ch.folds[rec.v[0]], t, draw.raster, bt, counts);
+            rasterize_folded<P>(u, ch.folds[rec.v[0]], t, draw.raster, ps, bt, counts);
             continue;
         }
         const VertexArrays& s = kind == record_pool ? ch.pool : draw.vertices;
@@ -500,7 +600,7 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
             const float* vary = s.varyings.data() + std::size_t(j) * std::size_t(V);
             for (int q = 0; q < V; ++q) t.v[k][q] = vary[q];
         }
-        rasterize<P>(u, t, draw.raster, bt, counts);
+        rasterize<P>(u, t, draw.raster, ps, bt, counts);
     }
 }
 
@@ -571,13 +671,9 @@ inline bool reference_fragment(const void* uniforms, const scanrast::detail::Ref
     constexpr int V = varying_count_of<P>;
     const auto& u = *static_cast<const typename P::Uniforms*>(uniforms);
     FragmentIn<Lanes, V> in;
-    for (int k = 0; k < V; ++k) {
-        const std::size_t j = std::size_t(k);
-        in.varying[j] = F::set1(f.varying[j]);
-        in.plane_dx[j] = f.plane_dx[j], in.plane_dy[j] = f.plane_dy[j];
-        in.qualifier[j] = P::varyings[j];
-    }
-    in.q_dx = f.q_dx, in.q_dy = f.q_dy, in.inv_q = F::set1(f.inv_q);
+    for (int k = 0; k < V; ++k) in.varying[std::size_t(k)] = F::set1(f.varying[std::size_t(k)]);
+    in.gradients = &f.gradients;
+    in.inv_q = F::set1(f.inv_q);
     in.x = F::set1(f.x), in.y = F::set1(f.y), in.z = F::set1(f.z);
     in.front_facing = f.front_facing;
     in.primitive = f.primitive;
