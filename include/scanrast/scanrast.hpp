@@ -22,5 +22,6 @@
 #include "setup.hpp"
 #include "shading.hpp"
 #include "state.hpp"
+#include "texture.hpp"
 #include "vertex.hpp"
 #endif  // SCANRAST_CXX20
