@@ -23,12 +23,21 @@ struct VariedUniforms {
 struct ProbeUniforms {
     glm::mat4 mvp{1.0f};
 };
+struct TexturedUniforms {
+    glm::mat4 mvp{1.0f};
+    const scanrast::Texture* texture = nullptr;
+    scanrast::Sampler sampler;
+    float scale = 1.0f;
+};
 
 #define SCANRAST_PROGRAM Varied
 #define SCANRAST_PROGRAM_FILE "programs/varied.hpp"
 #include <scanrast/program_passes.hpp>
 #define SCANRAST_PROGRAM Probe
 #define SCANRAST_PROGRAM_FILE "programs/probe.hpp"
+#include <scanrast/program_passes.hpp>
+#define SCANRAST_PROGRAM Textured
+#define SCANRAST_PROGRAM_FILE "programs/textured.hpp"
 #include <scanrast/program_passes.hpp>
 
 using namespace scanrast;
@@ -438,4 +447,65 @@ TEST_CASE("a view over the caller's memory with an odd row stride: drawn in plac
                 same_as_owned(fb);
             }
         }
+}
+
+TEST_CASE("texture sampling in a program: the fast path's lanes sample as the reference, every filter and wrap") {
+    // A receding quad (minified far away, magnified near), its coordinates
+    // scaled past [0, 1] so that every wrap mode shows, over an odd-sized
+    // mip-mapped texture of random texels.
+    const unsigned seed = 20261222;
+    CAPTURE(seed);
+    std::mt19937 rng(seed);
+    const int tw = 37, th = 23;
+    std::vector<Rgba8> texels(std::size_t(tw * th));
+    for (Rgba8& t : texels)
+        t = {std::uint8_t(rng() & 255u), std::uint8_t(rng() & 255u), std::uint8_t(rng() & 255u), 255};
+    const Texture tex(tw, th, texels);
+    const Mesh m = test_quad();
+    TexturedUniforms u;
+    u.texture = &tex;
+    u.scale = 2.5f;
+    u.mvp = glm::perspective(glm::radians(60.0f), 1.0f, 0.1f, 20.0f) * glm::translate(glm::mat4(1.0f), {0, 0, -1.2f}) *
+            glm::rotate(glm::mat4(1.0f), -1.25f, glm::vec3(1, 0, 0)) * glm::scale(glm::mat4(1.0f), glm::vec3(2.0f));
+    for (const Filter min :
+         {Filter::nearest, Filter::linear, Filter::nearest_mipmap_nearest, Filter::linear_mipmap_nearest,
+          Filter::nearest_mipmap_linear, Filter::linear_mipmap_linear})
+        for (const Filter mag : {Filter::nearest, Filter::linear})
+            for (const Wrap wrap : {Wrap::repeat, Wrap::clamp_to_edge, Wrap::mirrored_repeat, Wrap::clamp_to_border}) {
+                CAPTURE(filter_name(min));
+                CAPTURE(filter_name(mag));
+                CAPTURE(wrap_name(wrap));
+                u.sampler = {.min_filter = min,
+                             .mag_filter = mag,
+                             .wrap_s = wrap,
+                             .wrap_t = wrap,
+                             .border_colour = {1.0f, 0.0f, 0.5f, 1.0f}};
+                Options o;
+                o.cull = CullMode::none;
+                Framebuffer ref(64, 64), fast(64, 64);
+                ref.clear({0, 0, 0, 0});
+                fast.clear({0, 0, 0, 0});
+                o.path = Path::reference;
+                draw(ref, m, u, o);
+                o.path = Path::fast;
+                draw(fast, m, u, o);
+                int covered = 0, off = 0, far_off = 0;
+                for (int y = 0; y < 64; ++y)
+                    for (int x = 0; x < 64; ++x) {
+                        const glm::vec4 p = ref.read(x, y), q = fast.read(x, y);
+                        if (p.a == 0.0f && q.a == 0.0f) continue;
+                        ++covered;
+                        int most = 0;
+                        for (int c = 0; c < 4; ++c)
+                            most = std::max(most, int(std::lround(std::abs(p[c] - q[c]) * 255.0f)));
+                        off += most > 1;
+                        far_off += most > 64;
+                    }
+                CHECK(covered > 1500);
+                // The footprint in float against the reference's double moves a
+                // mip level or a nearest texel at a few pixels on their boundaries.
+                CHECK(off * 200 <= covered);
+                if (min == Filter::linear || min == Filter::nearest || min == Filter::linear_mipmap_linear)
+                    CHECK(far_off * 500 <= covered);
+            }
 }

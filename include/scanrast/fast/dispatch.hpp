@@ -25,6 +25,7 @@
 #include "targets.hpp"
 #include "vertex.hpp"
 #include "../program.hpp"
+#include "../texture.hpp"
 
 namespace scanrast::fast {
 

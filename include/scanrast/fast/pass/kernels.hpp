@@ -11,6 +11,7 @@
 #include "bin.hpp"
 #include "band.hpp"
 #include "program.hpp"
+#include "texture.hpp"
 
 namespace scanrast::fast::SCANRAST_PASS_NS {
 inline constexpr Kernels kernels{simd::width, simd::name, &vertex_stage, &light_indexed, &bin_chunk, &draw_band};
