@@ -486,7 +486,7 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
     }
     // Spans: z, q and each varying evaluated in double at the span's first
     // pixel (as shade_spans), then stepped by its gradient per pixel.
-    constexpr int A = 2 + V;  // z, q, the varyings
+    constexpr std::size_t A = 2 + std::size_t(V);  // z, q, the varyings
     const double inv = 1.0 / double(area);
     float step[A];
     step[0] = p.z_dx, step[1] = p.gradients.q_dx;
@@ -506,7 +506,7 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
         SCANRAST_UNROLL
         for (int k = 0; k < V; ++k) at[2 + k] = F::set1(start(lp.v[k]));
         SCANRAST_UNROLL
-        for (int a = 0; a < A; ++a) dx[a] = F::set1(step[a]);
+        for (std::size_t a = 0; a < A; ++a) dx[a] = F::set1(step[a]);
         SCANRAST_UNROLL
         for (std::size_t k = 0; k < std::size_t(V); ++k) lflat[k] = flat[k];
         FragmentIn<Lanes, V> in;
