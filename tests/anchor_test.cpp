@@ -75,3 +75,63 @@ TEST_CASE("sphere scene, opengl lighting: coverage identical to llvmpipe, colour
     CHECK(coverage_mismatches == 0);
     CHECK(colour_mismatches == 0);
 }
+
+TEST_CASE("textured raw triangles: within 2/255 of llvmpipe on 99.9 % of pixels without mipmaps, 99 % with") {
+    struct Case {
+        const char* input;
+        const char* image;
+        scanrast::Filter min, mag;
+        scanrast::Wrap wrap;
+    };
+    using scanrast::Filter;
+    using scanrast::Wrap;
+    const Case cases[] = {
+        {"textured-quad", "textured-quad-repeat-nearest", Filter::nearest, Filter::nearest, Wrap::repeat},
+        {"textured-quad", "textured-quad-clamp", Filter::linear, Filter::linear, Wrap::clamp_to_edge},
+        {"textured-quad", "textured-quad-mirror", Filter::linear, Filter::linear, Wrap::mirrored_repeat},
+        {"textured-perspective", "textured-perspective-nearest", Filter::nearest, Filter::nearest, Wrap::repeat},
+        {"textured-perspective", "textured-perspective-linear", Filter::linear, Filter::linear, Wrap::repeat},
+        {"textured-perspective", "textured-perspective-nearest_mipmap_nearest", Filter::nearest_mipmap_nearest,
+         Filter::linear, Wrap::repeat},
+        {"textured-perspective", "textured-perspective-linear_mipmap_nearest", Filter::linear_mipmap_nearest,
+         Filter::linear, Wrap::repeat},
+        {"textured-perspective", "textured-perspective-nearest_mipmap_linear", Filter::nearest_mipmap_linear,
+         Filter::linear, Wrap::repeat},
+        {"textured-perspective", "textured-perspective-linear_mipmap_linear", Filter::linear_mipmap_linear,
+         Filter::linear, Wrap::repeat},
+    };
+    const scanrast::Texture checker = scanrast::read_texture(data_dir + "checker.png");
+    for (const Case& c : cases)
+        for (const scanrast::Path path : {scanrast::Path::reference, scanrast::Path::fast}) {
+            CAPTURE(c.image);
+            CAPTURE(int(path));
+            const scanrast::RawTriangles raw =
+                scanrast::read_raw_triangles(data_dir + c.input + ".txt", scanrast::RawFormat::xyzwrgbauv);
+            scanrast::RawOptions o;
+            o.texture = &checker;
+            o.sampler = {.min_filter = c.min, .mag_filter = c.mag, .wrap_s = c.wrap, .wrap_t = c.wrap};
+            o.path = path;
+            scanrast::Framebuffer fb(raw.width, raw.height);
+            scanrast::render_raw(raw, fb, o);
+            const scanrast::Framebuffer ref = scanrast::read_image_rgba8(data_dir + c.image + ".png");
+            REQUIRE(ref.width() == fb.width());
+            int covered = 0, within = 0;
+            for (int y = 0; y < fb.height(); ++y)
+                for (int x = 0; x < fb.width(); ++x) {
+                    const bool lit = ref.colour(x, y).r + ref.colour(x, y).g + ref.colour(x, y).b > 0;
+                    covered += lit;
+                    within += lit && max_channel_difference(fb.colour(x, y), ref.colour(x, y)) <= 2;
+                }
+            CHECK(covered > 3000);
+            const bool mipmapped = c.min != Filter::nearest && c.min != Filter::linear;
+            const double agreement = double(within) / double(covered);
+            const std::string report = std::string(c.image) +
+                                       (path == scanrast::Path::fast ? " fast: " : " reference: ") +
+                                       std::to_string(100.0 * agreement) + " % of " + std::to_string(covered) +
+                                       " pixels within 2/255 of llvmpipe";
+            MESSAGE(report);
+            // Mip-mapped: llvmpipe takes lambda from 2 x 2 quad differences and
+            // filters with 8-bit weights; scanrast from the exact derivatives.
+            CHECK(agreement >= (mipmapped ? 0.99 : 0.999));  // measured: 99.49-99.70 % mip-mapped
+        }
+}

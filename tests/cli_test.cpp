@@ -344,13 +344,49 @@ TEST_CASE("raw --path fast --threads N: the reference's coverage, colour within 
     }
 }
 
+TEST_CASE("raw --texture: the texture modulates the colour, the file's bottom row at v = 0, on both paths") {
+    // textured-quad.txt: white, the 16 x 16 checker's texels over window
+    // [36, 92] x [36, 92], nearest: each texel 3.5 pixels; the image's top-left
+    // cell (red) is at the top left of the picture, as the file shows it.
+    const std::string dir = std::string(SCANRAST_TEST_DATA_DIR) + "/gl-anchor/";
+    const scanrast::Framebuffer image = scanrast::read_image_rgba8(dir + "checker.png");
+    const std::string args = "--format xyzwrgbauv --texture " + dir + "checker.png --min nearest --mag nearest";
+    const scanrast::Framebuffer ref = raw_picture(dir + "textured-quad.txt", args, "tref.png");
+    const scanrast::Framebuffer fast = raw_picture(dir + "textured-quad.txt", args + " --path fast", "tfast.png");
+    CHECK(ref.colour(64, 64) == fast.colour(64, 64));
+    int same = 0, matches = 0;
+    for (int y = 0; y < 128; ++y)
+        for (int x = 0; x < 128; ++x) same += ref.colour(x, y) == fast.colour(x, y);
+    CHECK(same == 128 * 128);
+    // Window pixel centres inside [36, 92] map to texel (x - 36) / 3.5; the
+    // window's top row is the PNG's (and the file's) first.
+    for (int y = 38; y < 90; y += 7)
+        for (int x = 38; x < 90; x += 7) {
+            const int s = int((x + 0.5 - 36) / 3.5), t = int((y + 0.5 - 36) / 3.5);  // t from the bottom
+            matches += ref.colour(x, y) == image.colour(s, t);
+        }
+    CHECK(matches == 64);
+}
+
 TEST_CASE("raw options: a bad value is exit code 2 and one line naming it") {
     const std::string out = (work_dir / "x.png").string();
     const std::string quads = write_file("blend-quads.txt", blend_quads).string();
     const std::string opaque = write_file("opaque.txt", "4 4\n-1 -1 0 1 1 0 0  1 -1 0 1 1 0 0  -1 1 0 1 1 0 0\n");
     const std::string raw = "raw " + opaque + " " + out + " ";
     check_bad(raw + "--format rgb", "--format must be xyzwrgb, xyzwrgba or xyzwrgbauv, not 'rgb'");
-    check_bad(raw + "--format xyzwrgbauv", "--format xyzwrgbauv needs textures");
+    check_bad(raw + "--format xyzwrgbauv", "--format xyzwrgbauv needs --texture");
+    const std::string checker = std::string(SCANRAST_TEST_DATA_DIR) + "/gl-anchor/checker.png";
+    check_bad(raw + "--texture " + checker, "--texture needs --format xyzwrgbauv");
+    check_bad(raw + "--min nearest", "--min, --mag and --wrap need --texture");
+    check_bad(raw + "--wrap clamp", "--min, --mag and --wrap need --texture");
+    const std::string textured = std::string(SCANRAST_TEST_DATA_DIR) + "/gl-anchor/textured-quad.txt";
+    const std::string traw = "raw " + textured + " " + out + " --format xyzwrgbauv --texture ";
+    check_bad(traw + checker + " --min bilinear", "--min must be nearest, linear, nearest_mipmap_nearest");
+    check_bad(traw + checker + " --mag nearest_mipmap_nearest", "--mag must be nearest or linear");
+    check_bad(traw + checker + " --wrap border", "--wrap must be repeat, clamp or mirror, not 'border'");
+    check_bad(traw + (work_dir / "missing.png").string(), "missing.png");
+    check_bad("raw " + opaque + " " + out + " --format xyzwrgbauv --texture " + checker,
+              "opaque.txt:2: expected 30 numbers (3 x 'x y z w r g b a u v'), found 21");
     check_bad(raw + "--blend multiply", "--blend must be none, alpha or add, not 'multiply'");
     check_bad(raw + "--depth-test maybe", "--depth-test must be on or off, not 'maybe'");
     check_bad(raw + "--depth-write 1", "--depth-write must be on or off, not '1'");

@@ -1,6 +1,7 @@
 // The scanrast command:
 //   scanrast scene NAME --out FILE [--lighting phong|opengl] [--size WxH] [--path reference|fast] [--threads N]
-//   scanrast raw IN.txt OUT.png [--depth OUT.f32] [--format xyzwrgb|xyzwrgba] [--blend none|alpha|add]
+//   scanrast raw IN.txt OUT.png [--depth OUT.f32] [--format xyzwrgb|xyzwrgba|xyzwrgbauv] [--texture FILE]
+//                [--min FILTER] [--mag nearest|linear] [--wrap repeat|clamp|mirror] [--blend none|alpha|add]
 //                [--depth-test on|off] [--depth-write on|off] [--clear R,G,B,A] [--path reference|fast] [--threads N]
 //   scanrast bench [--scene NAME]... [--frames N] [--threads N] [--path reference|fast] [--lighting phong|opengl]
 //                  [--shading flat|gouraud|phong]
@@ -12,6 +13,7 @@
 #include <cstdlib>
 #include <vector>
 #include <exception>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -61,10 +63,21 @@ constexpr Choice<scanrast::Shading> shadings[] = {
 constexpr Choice<scanrast::Path> paths[] = {{"reference", scanrast::Path::reference}, {"fast", scanrast::Path::fast}};
 
 // The llvmpipe reference program's raw-mode options, with its meanings.
-constexpr Choice<scanrast::RawFormat> raw_formats[] = {
-    {"xyzwrgb", scanrast::RawFormat::xyzwrgb},
-    {"xyzwrgba", scanrast::RawFormat::xyzwrgba},
-    {"xyzwrgbauv", {}, "needs textures, which scanrast does not draw yet"}};
+constexpr Choice<scanrast::RawFormat> raw_formats[] = {{"xyzwrgb", scanrast::RawFormat::xyzwrgb},
+                                                       {"xyzwrgba", scanrast::RawFormat::xyzwrgba},
+                                                       {"xyzwrgbauv", scanrast::RawFormat::xyzwrgbauv}};
+constexpr Choice<scanrast::Filter> min_filters[] = {
+    {"nearest", scanrast::Filter::nearest},
+    {"linear", scanrast::Filter::linear},
+    {"nearest_mipmap_nearest", scanrast::Filter::nearest_mipmap_nearest},
+    {"linear_mipmap_nearest", scanrast::Filter::linear_mipmap_nearest},
+    {"nearest_mipmap_linear", scanrast::Filter::nearest_mipmap_linear},
+    {"linear_mipmap_linear", scanrast::Filter::linear_mipmap_linear}};
+constexpr Choice<scanrast::Filter> mag_filters[] = {{"nearest", scanrast::Filter::nearest},
+                                                    {"linear", scanrast::Filter::linear}};
+constexpr Choice<scanrast::Wrap> wraps[] = {{"repeat", scanrast::Wrap::repeat},
+                                            {"clamp", scanrast::Wrap::clamp_to_edge},
+                                            {"mirror", scanrast::Wrap::mirrored_repeat}};
 constexpr Choice<scanrast::BlendMode> blends[] = {
     {"none", scanrast::BlendMode::none}, {"alpha", scanrast::BlendMode::alpha}, {"add", scanrast::BlendMode::additive}};
 constexpr Choice<bool> on_off[] = {{"on", true}, {"off", false}};
@@ -189,10 +202,18 @@ int main(int argc, char** argv) {
     std::string raw_in, raw_out, raw_depth, raw_format = "xyzwrgb", raw_blend = "none", raw_depth_test = "on",
                                             raw_depth_write = "on", raw_clear = "0,0,0,1", raw_path = "reference";
     CLI::App* raw = app.add_subcommand("raw", "render raw clip-space triangles (no lighting, no culling, depth LESS)");
-    raw->add_option("IN", raw_in, "input: 'W H', then 21 numbers per triangle (24 with --format xyzwrgba)")->required();
+    std::string raw_texture, raw_min, raw_mag, raw_wrap;
+    raw->add_option("IN", raw_in,
+                    "input: 'W H', then 21 numbers per triangle (24, 30 with --format xyzwrgba, xyzwrgbauv)")
+        ->required();
     raw->add_option("OUT", raw_out, "output image")->required();
     raw->add_option("--depth", raw_depth, "also write depth: W x H float32, bottom row first");
-    raw->add_option("--format", raw_format, "xyzwrgb | xyzwrgba (per vertex; default xyzwrgb, alpha 1)");
+    raw->add_option("--format", raw_format, "xyzwrgb | xyzwrgba | xyzwrgbauv (per vertex; default xyzwrgb, alpha 1)");
+    raw->add_option("--texture", raw_texture,
+                    "texture image (needed by xyzwrgbauv): colour x texel, file's bottom row v = 0");
+    raw->add_option("--min", raw_min, "nearest | linear | {nearest,linear}_mipmap_{nearest,linear}; default linear");
+    raw->add_option("--mag", raw_mag, "nearest | linear; default linear");
+    raw->add_option("--wrap", raw_wrap, "repeat | clamp | mirror (s and t); default repeat");
     raw->add_option("--blend", raw_blend, "none | alpha (src alpha, 1 - src alpha) | add (1, 1); default none");
     raw->add_option("--depth-test", raw_depth_test, "on | off (off also stops depth writes); default on");
     raw->add_option("--depth-write", raw_depth_write, "on | off; default on");
@@ -250,6 +271,23 @@ int main(int argc, char** argv) {
             options.path = parse_choice("--path", paths, raw_path);
             options.threads = threads;
             if (threads < 0) throw scanrast::error("--threads must be >= 0");
+            const bool textured = format == scanrast::RawFormat::xyzwrgbauv;
+            if (textured != !raw_texture.empty())
+                throw scanrast::error(textured ? "--format xyzwrgbauv needs --texture"
+                                               : "--texture needs --format xyzwrgbauv");
+            if (raw_texture.empty() && !(raw_min.empty() && raw_mag.empty() && raw_wrap.empty()))
+                throw scanrast::error("--min, --mag and --wrap need --texture");
+            scanrast::Sampler& sampler = options.sampler;
+            if (!raw_min.empty()) sampler.min_filter = parse_choice("--min", min_filters, raw_min);
+            if (!raw_mag.empty()) sampler.mag_filter = parse_choice("--mag", mag_filters, raw_mag);
+            if (!raw_wrap.empty()) sampler.wrap_s = sampler.wrap_t = parse_choice("--wrap", wraps, raw_wrap);
+            std::optional<scanrast::Texture> texture;
+            if (textured) {  // mip levels only where the min filter reads them (as glGenerateMipmap there)
+                const bool mipmaps =
+                    sampler.min_filter != scanrast::Filter::nearest && sampler.min_filter != scanrast::Filter::linear;
+                texture = scanrast::read_texture(raw_texture, {.mipmaps = mipmaps});
+                options.texture = &*texture;
+            }
             const scanrast::RawTriangles tris = scanrast::read_raw_triangles(raw_in, format);
             scanrast::Framebuffer fb(tris.width, tris.height);
             const scanrast::Stats stats = scanrast::render_raw(tris, fb, options);

@@ -7,6 +7,7 @@
 #if SCANRAST_CXX20
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -17,6 +18,7 @@
 
 #include "../error.hpp"
 #include "../framebuffer.hpp"
+#include "../texture.hpp"
 
 namespace scanrast {
 
@@ -56,29 +58,63 @@ template <class Colour> void write_image(const std::string& path, const BasicFra
     if (!out->close() || !ok) throw image_error("writing " + path + " failed: " + err);
 }
 
-// Reads any image OIIO reads into an RGBA8 framebuffer (rows top first, as
-// files store them). Grey images fill R, G and B; a missing alpha reads 255.
-// Colours are read as stored, not premultiplied by alpha (as write_image
-// stores them).
-inline Framebuffer read_image_rgba8(const std::string& path) {
+namespace detail {
+// Any image OIIO reads as RGBA8 texels, rows top first (as files store
+// them): 1 channel is grey, 2 grey and alpha, 3 RGB (alpha 255), 4 or more
+// the first four as RGBA; colours as stored, not premultiplied by alpha.
+// Sizes beyond max_framebuffer_size are refused before any allocation.
+struct Rgba8Image {
+    int width = 0, height = 0;
+    std::vector<Rgba8> texels;
+};
+inline Rgba8Image read_rgba8_image(const std::string& path) {
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
     auto in = OIIO::ImageInput::open(path, &config);
     if (!in) throw image_error("cannot read " + path + ": " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
     const int w = spec.width, h = spec.height, nc = spec.nchannels;
-    Framebuffer fb(w, h);
+    if (w < 1 || h < 1 || w > max_framebuffer_size || h > max_framebuffer_size || nc < 1)
+        throw image_error(path + " is " + std::to_string(w) + "x" + std::to_string(h) + " with " + std::to_string(nc) +
+                          " channels: outside 1x1 .. " + std::to_string(max_framebuffer_size) + "x" +
+                          std::to_string(max_framebuffer_size));
     std::vector<std::uint8_t> data(std::size_t(w) * std::size_t(h) * std::size_t(nc));
     if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT8, data.data()))
         throw image_error("reading " + path + " failed: " + in->geterror());
-    auto px = fb.colour_pixels();
-    for (std::size_t i = 0; i < px.size(); ++i) {
+    Rgba8Image image{w, h, std::vector<Rgba8>(std::size_t(w) * std::size_t(h))};
+    for (std::size_t i = 0; i < image.texels.size(); ++i) {
         const std::uint8_t* p = &data[i * std::size_t(nc)];
         const std::uint8_t r = p[0], g = nc >= 3 ? p[1] : p[0], b = nc >= 3 ? p[2] : p[0];
-        const std::uint8_t a = nc == 4 ? p[3] : nc == 2 ? p[1] : 255;
-        px[i] = {r, g, b, a};
+        const std::uint8_t a = nc >= 4 ? p[3] : nc == 2 ? p[1] : 255;
+        image.texels[i] = {r, g, b, a};
     }
+    return image;
+}
+}  // namespace detail
+
+// Reads any image OIIO reads into an RGBA8 framebuffer (rows top first, as
+// files store them), its channels as detail::read_rgba8_image says.
+inline Framebuffer read_image_rgba8(const std::string& path) {
+    const detail::Rgba8Image image = detail::read_rgba8_image(path);
+    Framebuffer fb(image.width, image.height);
+    auto px = fb.colour_pixels();
+    for (std::size_t i = 0; i < px.size(); ++i) px[i] = image.texels[i];
     return fb;
+}
+
+// Reads any image OIIO reads as an RGBA8 texture, oriented as OpenGL
+// uploads it and model files expect: the file's bottom row is row t = 0, so
+// v = 0 is the image's bottom edge and v = 1 its top (texel centres of file
+// row r, of H, at v = (H - r - 0.5) / H), as the llvmpipe reference
+// program's raw mode documents. Throws image_error for a file it cannot read.
+inline Texture read_texture(const std::string& path, TextureOptions options = {}) {
+    const detail::Rgba8Image image = detail::read_rgba8_image(path);
+    std::vector<Rgba8> rows(image.texels.size());
+    const auto w = std::size_t(image.width);
+    for (std::size_t t = 0; t < std::size_t(image.height); ++t)
+        std::copy_n(image.texels.begin() + std::ptrdiff_t((std::size_t(image.height) - 1 - t) * w), w,
+                    rows.begin() + std::ptrdiff_t(t * w));
+    return Texture(image.width, image.height, rows, options);
 }
 
 }  // namespace scanrast

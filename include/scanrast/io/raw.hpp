@@ -5,8 +5,9 @@
 //
 // Text: blank lines and lines starting with '#' are ignored; the first other
 // line is "W H"; every further line is one triangle, three vertices in clip
-// space of "x y z w r g b" (RawFormat::xyzwrgb, 21 numbers; alpha 1) or
-// "x y z w r g b a" (RawFormat::xyzwrgba, 24 numbers). Numbers are read as
+// space of "x y z w r g b" (RawFormat::xyzwrgb, 21 numbers; alpha 1),
+// "x y z w r g b a" (RawFormat::xyzwrgba, 24 numbers) or "x y z w r g b a u v"
+// (RawFormat::xyzwrgbauv, 30 numbers: texture coordinates too). Numbers are read as
 // strtod reads them, so "nan" and "inf" are numbers.
 // Depth dump: W x H float32, little-endian, no header, rows BOTTOM first
 // (window row 0 first, as glReadPixels returns them).
@@ -30,18 +31,30 @@
 #include "../error.hpp"
 #include "../framebuffer.hpp"
 #include "../pipeline.hpp"
+#include "../texture.hpp"
 #include "../vertex.hpp"
+
+namespace scanrast::detail {
+// The uniforms of the textured raw mode's program (programs/raw_textured.hpp).
+struct RawTexturedUniforms {
+    const Texture* texture = nullptr;
+    Sampler sampler;
+};
+}  // namespace scanrast::detail
+#define SCANRAST_PROGRAM RawTextured
+#define SCANRAST_PROGRAM_FILE "../../programs/raw_textured.hpp"  // from fast/pass/program_user.hpp
+#include "../program_passes.hpp"
 
 namespace scanrast {
 
-// The vertex layouts of the reference program's --format (its third,
-// xyzwrgbauv, needs textures, which scanrast does not have yet).
-enum class RawFormat { xyzwrgb, xyzwrgba };
+// The vertex layouts of the reference program's --format.
+enum class RawFormat { xyzwrgb, xyzwrgba, xyzwrgbauv };
 
 struct RawTriangles {
     int width = 0, height = 0;
     std::vector<ClipVertex> vertices;  // three per triangle
-    bool has_alpha = false;            // read from the file (xyzwrgba), not 1 by default
+    std::vector<glm::vec2> texcoords;  // xyzwrgbauv: one per vertex, else empty
+    bool has_alpha = false;            // read from the file (xyzwrgba, xyzwrgbauv), not 1 by default
 };
 
 // Parses the raw format; throws scanrast::error naming `source` and the line
@@ -49,8 +62,8 @@ struct RawTriangles {
 // that is not a number.
 inline RawTriangles parse_raw_triangles(std::istream& in, const std::string& source = "input",
                                         RawFormat format = RawFormat::xyzwrgb) {
-    const bool alpha = format == RawFormat::xyzwrgba;
-    const std::size_t per_vertex = alpha ? 8 : 7;
+    const bool uv = format == RawFormat::xyzwrgbauv, alpha = uv || format == RawFormat::xyzwrgba;
+    const std::size_t per_vertex = uv ? 10 : alpha ? 8 : 7;
     RawTriangles raw;
     raw.has_alpha = alpha;
     bool have_size = false;
@@ -83,13 +96,17 @@ inline RawTriangles parse_raw_triangles(std::istream& in, const std::string& sou
         }
         if (numbers.size() != 3 * per_vertex)
             fail("expected " + std::to_string(3 * per_vertex) + " numbers (3 x '" +
-                 (alpha ? "x y z w r g b a" : "x y z w r g b") + "'), found " + std::to_string(numbers.size()));
+                 (uv      ? "x y z w r g b a u v"
+                  : alpha ? "x y z w r g b a"
+                          : "x y z w r g b") +
+                 "'), found " + std::to_string(numbers.size()));
         for (std::size_t k = 0; k < 3; ++k) {
             const double* n = &numbers[k * per_vertex];
             ClipVertex v;
             v.position = glm::vec4(float(n[0]), float(n[1]), float(n[2]), float(n[3]));
             v.colour = glm::vec4(float(n[4]), float(n[5]), float(n[6]), alpha ? float(n[7]) : 1.0f);
             raw.vertices.push_back(v);
+            if (uv) raw.texcoords.push_back({float(n[8]), float(n[9])});
         }
     }
     if (!have_size) throw error(source + ": no size line 'W H'");
@@ -140,6 +157,10 @@ struct RawOptions {
     glm::vec4 clear{0.0f, 0.0f, 0.0f, 1.0f};
     Path path = Path::reference;  // the definition; Path::fast takes every raw input too (as draw_triangles)
     int threads = 1;              // Path::fast
+    // The texture (xyzwrgbauv), GL_MODULATE: the fragment is the clamped
+    // colour times the texel. It must have texture coordinates, and they a texture.
+    const Texture* texture = nullptr;
+    Sampler sampler{.min_filter = Filter::linear};  // the reference program's defaults: linear, linear, repeat
 };
 
 // Renders raw triangles as the raw command does: no lighting, no culling,
@@ -157,7 +178,31 @@ Stats render_raw(const RawTriangles& raw, BasicFramebuffer<Colour>& fb, const Ra
     o.depth_test = options.depth_test;
     o.depth_write = options.depth_write;
     fb.clear(options.clear, 1.0f);
-    const Stats stats = draw_triangles(fb, std::span<const ClipVertex>(raw.vertices), o);
+    if ((options.texture != nullptr) != !raw.texcoords.empty())
+        throw error(options.texture ? "a texture needs texture coordinates (--format xyzwrgbauv)"
+                                    : "texture coordinates (--format xyzwrgbauv) need a texture");
+    Stats stats;
+    if (options.texture) {  // through programs/raw_textured.hpp: the clip position as attribute 0
+        if (raw.texcoords.size() != raw.vertices.size())
+            throw error("raw triangles have " + std::to_string(raw.texcoords.size()) + " texture coordinates for " +
+                        std::to_string(raw.vertices.size()) + " vertices");
+        Mesh m;
+        m.attributes.push_back({4, std::vector<float>(4 * raw.vertices.size())});
+        for (std::size_t i = 0; i < raw.vertices.size(); ++i) {
+            const ClipVertex& v = raw.vertices[i];
+            m.positions.push_back(glm::vec3(v.position));
+            m.colours.push_back(glm::vec3(v.colour));
+            m.alphas.push_back(v.colour.a);
+            m.indices.push_back(std::uint32_t(i));
+            for (int c = 0; c < 4; ++c) m.attributes[0].values[4 * i + std::size_t(c)] = v.position[c];
+        }
+        m.texcoords = raw.texcoords;
+        validate(options.sampler);
+        const detail::RawTexturedUniforms u{options.texture, options.sampler};
+        stats = draw(fb, m, u, o);
+    } else {
+        stats = draw_triangles(fb, std::span<const ClipVertex>(raw.vertices), o);
+    }
     if (!raw.has_alpha && options.blend == BlendMode::none)
         for (Colour& px : fb.colour_pixels()) {
             if constexpr (std::is_same_v<Colour, glm::vec4>)
