@@ -40,6 +40,7 @@ endforeach()
 option(SCANRAST_INSTALL        "Generate the scanrast install rules"    ${SCANRAST_IS_TOP_LEVEL})
 option(SCANRAST_BUILD_FUZZERS  "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 option(SCANRAST_CONSUMER_TESTS "With the tests: also the ones that build other projects using scanrast" ON)
+option(SCANRAST_HEADER_CHECKS  "With the tests: compile every public header on its own" ON)
 option(SCANRAST_WERROR         "Treat warnings as errors in scanrast's own targets" OFF)
 # The fast path is compiled for every x86-64 SIMD width and picks one at run
 # time (scanrast/fast/targets.hpp), so scanrast's own targets (tests, tools,

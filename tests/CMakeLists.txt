@@ -119,10 +119,14 @@ endfunction()
 scanrast_header_check_sources(_core_checks ${SCANRAST_CORE_HEADERS})
 scanrast_header_check_sources(_io_checks ${SCANRAST_IO_HEADERS})
 
-if(_core_checks OR _io_checks)
+if(SCANRAST_HEADER_CHECKS AND (_core_checks OR _io_checks))
+  # A compile check: unoptimised, so that each header costs its parsing and
+  # instantiation only (the strict consumer checks warnings at -O0 and -O2).
+  set(_no_optimisation "$<$<CXX_COMPILER_ID:GNU,Clang>:-O0>")
   if(_core_checks)
     add_library(scanrast_header_check OBJECT ${_core_checks})
     target_link_libraries(scanrast_header_check PRIVATE scanrast::scanrast scanrast_warnings)
+    target_compile_options(scanrast_header_check PRIVATE ${_no_optimisation})
   else()
     add_custom_target(scanrast_header_check ALL)
   endif()
@@ -130,6 +134,7 @@ if(_core_checks OR _io_checks)
     add_library(scanrast_header_check_io OBJECT ${_io_checks})
     target_link_libraries(scanrast_header_check_io PRIVATE
       scanrast::io scanrast_warnings)
+    target_compile_options(scanrast_header_check_io PRIVATE ${_no_optimisation})
     add_dependencies(scanrast_header_check scanrast_header_check_io)
   endif()
   add_test(NAME header_self_contained

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "support/images.hpp"
 
@@ -27,7 +28,8 @@ struct Result {
     std::string err;
 };
 
-const fs::path work_dir = fs::temp_directory_path() / "scanrast_cli_test";
+// Per process: several builds' tests may run at once.
+const fs::path work_dir = fs::temp_directory_path() / ("scanrast_cli_test_" + std::to_string(getpid()));
 
 // Runs the tool with `args` (already shell-quoted where needed).
 Result run(const std::string& args) {

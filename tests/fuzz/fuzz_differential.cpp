@@ -11,7 +11,10 @@
 // every triangle (the last one over a pixel shows). Then the same mesh with
 // a user program (programs/fuzz_program.hpp: a varying of each qualifier,
 // discard on an exact pattern, any blend mode): the same pixels written, the
-// same Stats, the same flat values.
+// same Stats, the same flat values. Last, a texture of any size from 1 x 1
+// to 40 x 40 sampled at texture coordinates of any value (NaN and infinities
+// included) with any sampler: the same pixels written on both paths, and
+// where the sampler reads the nearest texel of one level, a texel of it.
 
 #include "fuzz_common.hpp"
 
@@ -24,6 +27,14 @@ struct FuzzProgramUniforms {
 };
 #define SCANRAST_PROGRAM FuzzProgram
 #define SCANRAST_PROGRAM_FILE "programs/fuzz_program.hpp"
+#include <scanrast/program_passes.hpp>
+struct FuzzTexturedUniforms {
+    glm::mat4 mvp{1.0f};
+    const scanrast::Texture* texture = nullptr;
+    scanrast::Sampler sampler;
+};
+#define SCANRAST_PROGRAM FuzzTextured
+#define SCANRAST_PROGRAM_FILE "programs/fuzz_textured.hpp"
 #include <scanrast/program_passes.hpp>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -158,6 +169,60 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 fuzz::check(a.b == b.b && a.a == b.a, "the paths give a program's pixel different flat values",
                             at + ": blue " + std::to_string(a.b) + " against " + std::to_string(b.b));
             }
+        }
+
+    // A texture sampled at any coordinates.
+    const int tw = 1 + in.below(40), th = 1 + in.below(40);
+    std::vector<scanrast::Rgba8> texels(std::size_t(tw * th));
+    for (scanrast::Rgba8& t : texels) t = {in.byte(), in.byte(), in.byte(), 255};
+    const scanrast::Texture texture(tw, th, texels, {.mipmaps = in.flag()});
+    FuzzTexturedUniforms tu;
+    tu.mvp = u.mvp;
+    tu.texture = &texture;
+    scanrast::Sampler& sm = tu.sampler;
+    sm.min_filter = scanrast::Filter(in.below(6));
+    sm.mag_filter = in.flag() ? scanrast::Filter::linear : scanrast::Filter::nearest;
+    sm.wrap_s = scanrast::Wrap(in.below(4));
+    sm.wrap_t = scanrast::Wrap(in.below(4));
+    sm.border_colour = {in.nice(0, 1), in.nice(0, 1), in.nice(0, 1), 1.0f};
+    sm.lod_bias = in.nice(-4.0f, 4.0f);
+    sm.max_anisotropy = in.flag() ? in.nice(1.0f, 16.0f) : 1.0f;
+    const bool one_texel = sm.min_filter == scanrast::Filter::nearest && sm.mag_filter == scanrast::Filter::nearest &&
+                           sm.max_anisotropy < 2.0f && sm.wrap_s != scanrast::Wrap::clamp_to_border &&
+                           sm.wrap_t != scanrast::Wrap::clamp_to_border;
+    mesh.texcoords.clear();
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        const auto coordinate = [&] {
+            switch (in.below(4)) {
+                case 0: return in.raw();  // NaN and infinities too
+                case 1: return in.raw_finite();
+                default: return in.nice(-3.0f, 3.0f);
+            }
+        };
+        const float s = coordinate(), t = coordinate();
+        mesh.texcoords.push_back({s, t});
+    }
+    scanrast::Framebuffer tref = target.make(), tfast = target.make();
+    scanrast::Options to = p.options;
+    to.blend = scanrast::BlendMode::none;
+    to.path = scanrast::Path::reference;
+    const scanrast::Stats trs = scanrast::draw(tref, mesh, tu, to);
+    to.path = scanrast::Path::fast;
+    const scanrast::Stats tfs = scanrast::draw(tfast, mesh, tu, to);
+    fuzz::check_same_stats(trs, tfs);
+    const auto is_texel = [&](scanrast::Rgba8 c) {
+        for (const scanrast::Rgba8& t : texels)
+            if (c == t) return true;
+        return false;
+    };
+    for (int y = 0; y < target.height; ++y)
+        for (int x = 0; x < target.width; ++x) {
+            const std::string at = "(" + std::to_string(x) + ", " + std::to_string(y) + ")";
+            const scanrast::Rgba8 a = tref.colour(x, y), b = tfast.colour(x, y);
+            // Written pixels have the texels' alpha, 255; the clear's is 0.
+            fuzz::check((a.a == 255) == (b.a == 255), "the paths write a textured pixel differently", at);
+            if (one_texel && a.a == 255)
+                fuzz::check(is_texel(a) && is_texel(b), "a nearest sample that is not a texel", at);
         }
     return 0;
 }
