@@ -129,7 +129,7 @@ TEST_CASE("a texture of size 0, beyond the framebuffer limit, or with the wrong 
     CHECK_THROWS_WITH_AS(Texture(4, 4, sixteen, {.srgb = true}), doctest::Contains("sRGB decoding is for rgba8"),
                          scanrast::error);
     // The limit itself is taken (one row: 64 KiB).
-    const std::vector<Rgba8> row(std::size_t(scanrast::max_framebuffer_size));
+    const std::vector<Rgba8> row(static_cast<std::size_t>(scanrast::max_framebuffer_size));
     const Texture widest(scanrast::max_framebuffer_size, 1, row);
     CHECK(widest.levels() == 15);
 }
@@ -186,7 +186,8 @@ TEST_CASE("even sizes: the 2x2 box rounded in two steps, avg(avg(P00, P10), avg(
     const std::uint64_t seed = 1400;
     CAPTURE(seed);
     test_support::Rng rng(seed);
-    for (const auto& [w, h] : {std::pair{16, 8}, std::pair{8, 8}, std::pair{1, 8}, std::pair{4, 1}}) {
+    for (const auto& size : {std::pair{16, 8}, std::pair{8, 8}, std::pair{1, 8}, std::pair{4, 1}}) {
+        const int w = size.first, h = size.second;
         CAPTURE(w);
         CAPTURE(h);
         const Texture tex(w, h, random_texels(rng, w, h));
@@ -234,8 +235,9 @@ TEST_CASE("odd sizes: the box weighted by overlap, taps (m - i, m, i + 1) / n, r
     const std::uint64_t seed = 1401;
     CAPTURE(seed);
     test_support::Rng rng(seed);
-    for (const auto& [w, h] : {std::pair{5, 3}, std::pair{7, 7}, std::pair{6, 3}, std::pair{3, 8}, std::pair{1, 9},
-                               std::pair{11, 1}, std::pair{9, 5}}) {
+    for (const auto& size : {std::pair{5, 3}, std::pair{7, 7}, std::pair{6, 3}, std::pair{3, 8}, std::pair{1, 9},
+                             std::pair{11, 1}, std::pair{9, 5}}) {
+        const int w = size.first, h = size.second;
         CAPTURE(w);
         CAPTURE(h);
         const Texture tex(w, h, random_texels(rng, w, h));
