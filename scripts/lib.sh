@@ -14,6 +14,11 @@ SCANRAST_PACKAGES=(
   libbenchmark-dev
   libcli11-dev
   fonts-dejavu-core
+  libtinyobjloader-dev
+  libtinygltf-dev
+  libstb-dev
+  nlohmann-json3-dev
+  assimp-testmodels
 )
 
 scanrast_log() {
