@@ -509,3 +509,98 @@ TEST_CASE("texture sampling in a program: the fast path's lanes sample as the re
                     CHECK(far_off * 500 <= covered);
             }
 }
+
+TEST_CASE("the built-in lighting's diffuse texture: GL_MODULATE, the alpha test, both paths alike") {
+    // An 8 x 8 texture over a quad filling an 8 x 8 framebuffer (clip space =
+    // the quad's plane): with nearest sampling pixel (x, y) is texel (x, y),
+    // so unlit its colour is the material's diffuse times that texel.
+    const int n = 8;
+    std::vector<Rgba8> texels(std::size_t(n * n));
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+            texels[std::size_t(j * n + i)] = {std::uint8_t(30 * i), std::uint8_t(255 - 20 * j), std::uint8_t(i * j),
+                                              std::uint8_t((i + j) % 2 ? 255 : 0)};
+    const Texture tex(n, n, texels);
+    Mesh m = quad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
+    m.texcoords = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    Pipeline p;
+    p.lighting = false;
+    p.material.diffuse = {0.5f, 1.0f, 0.25f};
+    p.texture = &tex;
+    p.sampler.min_filter = p.sampler.mag_filter = Filter::nearest;
+    for (const Path path : {Path::reference, Path::fast}) {
+        CAPTURE(int(path));
+        p.options.path = path;
+        p.alpha_cutoff = 0.0f;
+        Framebuffer fb(n, n);
+        fb.clear({0, 0, 0, 0});
+        const Stats s = draw(fb, m, p);
+        CHECK(s.fragments_passed == std::uint64_t(n * n));
+        int off = 0;
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                const glm::vec4 t = tex.texel(0, x, y), c = fb.read(x, y);
+                const glm::vec4 want(0.5f * t.r, t.g, 0.25f * t.b, t.a);
+                for (int k = 0; k < 4; ++k) off += std::abs(c[k] - want[k]) > 0.6f / 255.0f;
+            }
+        CHECK(off == 0);
+        // The alpha test: the texels of alpha 0 are discarded, colour and depth untouched.
+        p.alpha_cutoff = 0.5f;
+        fb.clear({0.2f, 0.2f, 0.2f, 1.0f}, 1.0f);
+        CHECK(draw(fb, m, p).fragments_passed == std::uint64_t(n * n / 2));
+        int kept = 0, wrong = 0;
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                const bool opaque = (x + y) % 2 != 0;
+                kept += opaque;
+                wrong += opaque != (fb.depth(x, y) < 1.0f);
+                if (!opaque) wrong += std::abs(fb.read(x, y).r - 0.2f) > 0.5f / 255.0f;
+            }
+        CHECK(kept == n * n / 2);
+        CHECK(wrong == 0);
+    }
+
+    // Lit, trilinear, on a receding quad: per vertex (flat and Gouraud) and
+    // per pixel, the fast path covers the reference's pixels, colours within 1/255.
+    const Texture big(37, 23, [] {
+        std::mt19937 rng(20261224);
+        std::vector<Rgba8> t(37 * 23);
+        for (Rgba8& c : t) c = {std::uint8_t(rng() & 255u), std::uint8_t(rng() & 255u), std::uint8_t(rng() & 255u), 255};
+        return t;
+    }());
+    Mesh lit = m;
+    lit.normals.assign(4, glm::vec3(0, 0, 1));
+    lit.texcoords = {{0, 0}, {3, 0}, {3, 3}, {0, 3}};
+    Pipeline q;
+    q.projection = camera(1, 1, -1.1f, 2.0f);
+    q.lights.push_back(point_light({1, 2, 3}, glm::vec3(1.0f)));
+    q.material = materials::brass;
+    q.texture = &big;
+    q.sampler.min_filter = Filter::linear_mipmap_linear;
+    for (const Shading shading : {Shading::flat, Shading::gouraud, Shading::phong}) {
+        CAPTURE(int(shading));
+        q.options.shading = shading;
+        Framebuffer ref(80, 80), fast(80, 80);
+        ref.clear({0, 0, 0, 0});
+        fast.clear({0, 0, 0, 0});
+        q.options.path = Path::reference;
+        const Stats sr = draw(ref, lit, q);
+        q.options.path = Path::fast;
+        const Stats sf = draw(fast, lit, q);
+        CHECK(sr.fragments_passed > 2000);
+        CHECK(sr == sf);
+        const Diff d = compare(ref, fast);
+        CHECK(d.coverage == 0);
+        CHECK(d.max <= 1);
+    }
+
+    // A texture needs texture coordinates: the same error on both paths.
+    Mesh bare = quad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
+    for (const Path path : {Path::reference, Path::fast}) {
+        p.options.path = path;
+        Framebuffer fb(n, n);
+        CHECK_THROWS_WITH_AS(draw(fb, bare, p),
+                             doctest::Contains("Pipeline::texture is set but the mesh has no texture coordinates"),
+                             scanrast::error);
+    }
+}

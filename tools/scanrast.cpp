@@ -190,7 +190,7 @@ int main(int argc, char** argv) {
 
     std::string scene_name, out_file, lighting = "opengl", size;
     CLI::App* scene = app.add_subcommand("scene", "render one of the standard scenes");
-    scene->add_option("NAME", scene_name, "sphere | sphere-8lights | dense | fill | field")->required();
+    scene->add_option("NAME", scene_name, "sphere | sphere-8lights | dense | fill | field | textured | blend")->required();
     scene->add_option("--out", out_file, "output image; the format follows the extension")->required();
     scene->add_option("--lighting", lighting, "phong | opengl (default opengl)");
     scene->add_option("--size", size, "framebuffer size WxH (default: the scene's)");
@@ -229,7 +229,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> bench_scenes;
     int frames = 20;
     CLI::App* bench = app.add_subcommand("bench", "time the standard scenes (lines as the llvmpipe reference prints)");
-    bench->add_option("--scene", bench_scenes, "a scene to time (repeatable; default all five)");
+    bench->add_option("--scene", bench_scenes, "a scene to time (repeatable; default all seven)");
     bench->add_option("--frames", frames, "timed frames after 3 warm-up frames (default 20)");
     bench->add_option("--threads", threads, "threads, 0 = every hardware thread (default 1)");
     bench->add_option("--path", path, "reference | fast (default fast)");

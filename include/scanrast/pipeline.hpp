@@ -133,6 +133,31 @@ Stats draw_triangles(const FramebufferView& fb, std::span<const ClipVertex> vert
     return detail::draw_triangle_list(fb, vertices, options, shade);
 }
 
+namespace detail {
+// A lit mesh on the reference path: the lecture's stages (reference.hpp),
+// or, with a texture or an alpha test, the built-in lighting's programs
+// (programs/gouraud.hpp, phong.hpp) one vertex and one pixel at a time, as
+// the fast path draws them in lanes.
+inline Stats draw_lit_reference(const FramebufferView& fb, const Mesh& mesh, const Pipeline& p) {
+    if (!p.needs_program()) return draw_reference(fb, mesh, p);
+    validate(mesh, p.lighting);
+    validate(p);
+    check_texture_coordinates(mesh, p);
+    fast::VertexUniforms v;
+    fast::vertex_uniforms(p, v);
+    const std::uint32_t unused = unused_texcoords(v, v.per_pixel);
+    const GouraudUniforms u{&v, !mesh.colours.empty()};
+    if (v.per_pixel) {
+        PhongUniforms phong;
+        static_cast<GouraudUniforms&>(phong) = u;
+        return draw_program_reference(fb, mesh, &phong, ProgramTable<PhongUniforms>::reference(), p.options, unused);
+    }
+    Options o = p.options;
+    if (o.shading == Shading::phong) o.shading = Shading::gouraud;  // unlit: as the fast path
+    return draw_program_reference(fb, mesh, &u, ProgramTable<GouraudUniforms>::reference(), o, unused);
+}
+}  // namespace detail
+
 // Draws a lit mesh: the whole pipeline. Returns what happened to the
 // triangles. Path::fast (the default) runs with Options::threads threads on
 // workers kept from call to call (fast::thread_renderer: one Renderer per
@@ -145,7 +170,7 @@ Stats draw_triangles(const FramebufferView& fb, std::span<const ClipVertex> vert
 template <class Colour> Stats draw(BasicFramebuffer<Colour>& fb, const Mesh& mesh, const Pipeline& p) {
     if constexpr (!std::is_same_v<Colour, glm::vec4>)
         if (p.options.path == Path::fast) return fast::draw(fb.view(), mesh, p);
-    return detail::draw_reference(fb.view(), mesh, p);
+    return detail::draw_lit_reference(fb.view(), mesh, p);
 }
 
 // A lit mesh into a view over the caller's memory (checked first), on the
@@ -154,7 +179,7 @@ template <class Colour> Stats draw(BasicFramebuffer<Colour>& fb, const Mesh& mes
 inline Stats draw(const FramebufferView& fb, const Mesh& mesh, const Pipeline& p) {
     validate(fb);
     if (p.options.path == Path::fast) return fast::draw(fb, mesh, p);
-    return detail::draw_reference(fb, mesh, p);
+    return detail::draw_lit_reference(fb, mesh, p);
 }
 
 // Draws `mesh` with a user program (program.hpp) given its uniforms, into

@@ -64,6 +64,16 @@ template <class P> constexpr bool shading_from_options = [] {
     else
         return false;
 }();
+// Whether a draw may make some of P's varyings flat beyond their
+// qualifiers: Options' flat shading (above), or, for a program declaring
+// `static constexpr bool flat_per_draw = true;` (the built-in lighting's,
+// whose texture coordinates are unused without a texture), the draw's mask.
+template <class P> constexpr bool flat_per_draw = [] {
+    if constexpr (requires { P::flat_per_draw; })
+        return shading_from_options<P> || bool(P::flat_per_draw);
+    else
+        return shading_from_options<P>;
+}();
 }  // namespace detail
 
 // What the vertex function reads of one vertex per lane: the mesh's arrays

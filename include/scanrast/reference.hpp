@@ -185,13 +185,15 @@ struct ProgramShader {
 // A mesh through the reference pipeline with a user program: its vertex
 // function per vertex, then assembly, cull & clip, setup and raster as for
 // the built-in lighting, its fragment function per pixel.
+// `flat_extra`: more varyings drawn flat (the built-in lighting's unused
+// texture coordinates, unused_texcoords).
 inline Stats draw_program_reference(const FramebufferView& fb, const Mesh& mesh, const void* uniforms,
-                                    const ProgramKernels& k, const Options& o) {
+                                    const ProgramKernels& k, const Options& o, std::uint32_t flat_extra = 0) {
     validate(mesh, false);
     const TriangleContext ctx = triangle_context(o, fb.width(), fb.height());
     std::vector<ClipVertex> vertices(mesh.vertex_count());
     for (std::size_t i = 0; i < vertices.size(); ++i) k.reference_vertex(uniforms, mesh, i, vertices[i]);
-    const std::uint32_t flat = flat_varyings(k, o.shading == Shading::flat);
+    const std::uint32_t flat = flat_varyings(k, o.shading == Shading::flat) | flat_extra;
     ProgramShader shade{&k, uniforms, o.interpolation == Interpolation::perspective, flat};
     Stats stats;
     const auto& idx = mesh.indices;

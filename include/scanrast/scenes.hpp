@@ -1,6 +1,6 @@
 #pragma once
 // The standard benchmark scenes (sphere, sphere-8lights, dense, fill, field,
-// blend), built exactly as the benchmark scene definitions give them: camera
+// textured, blend), built exactly as the benchmark scene definitions give them: camera
 // glm::perspective(45 deg, W/H, 0.1, 100) and glm::lookAt(eye, origin, +y),
 // lights in world space, global ambient 0.2, back faces culled, depth LESS,
 // clear to (0, 0, 0, 1) and depth 1.
@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <string>
 #include <string_view>
@@ -24,6 +25,7 @@
 #include "material.hpp"
 #include "mesh.hpp"
 #include "pipeline.hpp"
+#include "texture.hpp"
 
 namespace scanrast {
 
@@ -31,6 +33,7 @@ struct SceneDraw {
     std::size_t mesh = 0;
     Material material{};
     glm::mat4 model{1.0f};
+    int texture = -1;  // an index into Scene::textures, or -1: none
 };
 
 struct Scene {
@@ -41,6 +44,8 @@ struct Scene {
     std::vector<Mesh> meshes;
     std::vector<SceneDraw> draws;
     BlendMode blend = BlendMode::none;  // the scene's blending (`blend`: alpha), whatever the options say
+    std::vector<Texture> textures;      // with their mip chains (`textured`)
+    Sampler sampler{};                  // how the scene's textures are sampled
 
     glm::mat4 view() const { return glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f)); }
     static glm::mat4 projection(int width, int height) {
@@ -54,8 +59,8 @@ struct Scene {
     }
 };
 
-inline constexpr std::array<std::string_view, 6> scene_names{"sphere", "sphere-8lights", "dense",
-                                                             "fill",   "field",          "blend"};
+inline constexpr std::array<std::string_view, 7> scene_names{"sphere", "sphere-8lights", "dense",   "fill",
+                                                             "field",  "textured",       "blend"};
 
 namespace detail {
 // The fill scene's 16 quads, k = 15 (farthest) first, corners (+-8, +-5, -2 - 0.25 k).
@@ -66,6 +71,60 @@ inline Mesh fill_layers() {
         append(m, quad({-8, -5, z}, {8, -5, z}, {8, 5, z}, {-8, 5, z}));
     }
     return m;
+}
+
+// The textured scene's mesh: the 64 x 64-quad ground grid, then 8 x 8
+// cubes, each vertex computed in double and stored as float.
+inline Mesh textured_ground_and_cubes() {
+    Mesh m;
+    const auto vertex = [&m](glm::dvec3 p, glm::dvec3 n, glm::dvec2 uv) {
+        m.positions.push_back(glm::vec3(p));
+        m.normals.push_back(glm::vec3(n));
+        m.texcoords.push_back(glm::vec2(uv));
+    };
+    for (int i = 0; i <= 64; ++i)
+        for (int j = 0; j <= 64; ++j) {
+            const double x = -50.0 + 100.0 * i / 64.0, z = -50.0 + 100.0 * j / 64.0;
+            vertex({x, -0.5, z}, {0, 1, 0}, {x / 4.0, z / 4.0});  // the texture 25 times across
+        }
+    for (std::uint32_t i = 0; i < 64; ++i)
+        for (std::uint32_t j = 0; j < 64; ++j) {
+            const std::uint32_t a = 65 * i + j, b = a + 65;
+            m.indices.insert(m.indices.end(), {a, a + 1, b + 1, a, b + 1, b});
+        }
+    struct Face {
+        glm::dvec3 n, s, t;  // s x t = n
+    };
+    const Face faces[6] = {{{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+                           {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
+                           {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}}};
+    const glm::dvec2 corners[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (int i = 0; i < 8; ++i)
+        for (int j = 0; j < 8; ++j) {
+            const glm::dvec3 c(-3.5 + i, -0.1, -3.5 + j);
+            for (const Face& f : faces) {
+                const std::uint32_t q = std::uint32_t(m.positions.size());
+                for (const glm::dvec2 uv : corners)
+                    vertex(c + 0.4 * (f.n + (2.0 * uv.x - 1.0) * f.s + (2.0 * uv.y - 1.0) * f.t), f.n, uv);
+                m.indices.insert(m.indices.end(), {q, q + 1, q + 2, q, q + 2, q + 3});
+            }
+        }
+    return m;
+}
+
+// The textured scene's 1024 x 1024 texture: a checkerboard of 64-texel
+// cells under a sawtooth of brightness, in integer arithmetic.
+inline Texture textured_checker() {
+    std::vector<Rgba8> t(1024u * 1024u);
+    for (unsigned row = 0; row < 1024; ++row)
+        for (unsigned col = 0; col < 1024; ++col) {
+            const unsigned cell = ((col >> 6) ^ (row >> 6)) & 1u;
+            const unsigned r0 = cell ? 60 : 240, g0 = cell ? 110 : 200, b0 = cell ? 190 : 120;
+            const unsigned g = 64 + (col >> 3) + (row >> 4);
+            t[row * 1024u + col] = {std::uint8_t((r0 * g + 127) / 255), std::uint8_t((g0 * g + 127) / 255),
+                                    std::uint8_t((b0 * g + 127) / 255), 255};
+        }
+    return Texture(1024, 1024, t);  // the mip chain: two-step 2x2 boxes, as the scene defines it
 }
 }  // namespace detail
 
@@ -118,8 +177,24 @@ inline Scene make_scene(std::string_view name) {
                 s.draws.push_back(
                     {0, rows[(i + j) % 3],
                      glm::translate(glm::mat4(1.0f), glm::vec3(-3.5f + float(i), 0.0f, -3.5f + float(j)))});
+    } else if (name == "textured") {
+        s.width = 1920;
+        s.height = 1080;
+        s.eye = {0, 3, 9};
+        s.lights.push_back(directional_light({0.3f, 1.0f, 0.5f}, white));
+        s.meshes.push_back(detail::textured_ground_and_cubes());
+        s.textures.push_back(detail::textured_checker());
+        s.sampler.min_filter = Filter::linear_mipmap_linear;
+        s.sampler.mag_filter = Filter::linear;
+        Material m;
+        m.ambient = glm::vec3(0.2f);
+        m.diffuse = glm::vec3(0.8f);
+        m.specular = glm::vec3(0.3f);
+        m.shininess = 16.0f;
+        s.draws.push_back({0, m, glm::mat4(1.0f), 0});
     } else {
-        throw error("unknown scene '" + std::string(name) + "' (sphere, sphere-8lights, dense, fill, field, blend)");
+        throw error("unknown scene '" + std::string(name) +
+                    "' (sphere, sphere-8lights, dense, fill, field, textured, blend)");
     }
     return s;
 }
@@ -135,6 +210,7 @@ inline Pipeline scene_pipeline(const Scene& s, int width, int height, LightingMo
     p.lights = s.lights;
     p.lighting_model = model;
     p.options = options;
+    p.sampler = s.sampler;
     if (s.blend != BlendMode::none) p.options.blend = s.blend;
     return p;
 }
@@ -150,6 +226,7 @@ inline Stats render(const Scene& s, Framebuffer& fb, Renderer& renderer, Lightin
     for (const SceneDraw& d : s.draws) {
         p.model = d.model;
         p.material = d.material;
+        p.texture = d.texture >= 0 ? &s.textures[std::size_t(d.texture)] : nullptr;
         renderer.draw(s.meshes[d.mesh], p);
     }
     return renderer.flush(fb);
@@ -169,6 +246,7 @@ Stats render(const Scene& s, BasicFramebuffer<Colour>& fb, LightingModel model =
     for (const SceneDraw& d : s.draws) {
         p.model = d.model;
         p.material = d.material;
+        p.texture = d.texture >= 0 ? &s.textures[std::size_t(d.texture)] : nullptr;
         total += draw(fb, s.meshes[d.mesh], p);
     }
     return total;

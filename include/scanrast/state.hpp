@@ -4,6 +4,7 @@
 // material (Pipeline), and what happened to the triangles (Stats). Read once
 // per draw; both paths take the same state and give the same Stats.
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -22,6 +23,7 @@
 #include "material.hpp"
 #include "raster.hpp"
 #include "setup.hpp"
+#include "texture.hpp"
 
 namespace scanrast {
 
@@ -97,7 +99,20 @@ struct Pipeline {
     LightingModel lighting_model = LightingModel::opengl;
     glm::vec3 global_ambient{0.2f, 0.2f, 0.2f};
     bool lighting = true;  // off: the mesh's vertex colours, or the material's diffuse colour
+    // An optional diffuse texture, applied as GL_MODULATE: the lit (or unlit)
+    // colour times the texel, all four channels, at the mesh's texture
+    // coordinates (required with it) through `sampler`. Not owned: it must
+    // stay alive until the draw is done (Renderer: until flush()).
+    const Texture* texture = nullptr;
+    Sampler sampler{};
+    // Fragments whose final alpha is below this are discarded (GL's alpha
+    // test with GL_GEQUAL; glTF's alphaMode MASK): 0, the default, keeps all.
+    float alpha_cutoff = 0.0f;
     Options options{};
+
+    // Whether the draw needs the built-in lighting's programs on every path
+    // (the texture and the alpha test are drawn by them only).
+    bool needs_program() const noexcept { return texture != nullptr || alpha_cutoff > 0.0f; }
 };
 
 namespace detail {
@@ -134,6 +149,8 @@ inline void validate(const Pipeline& p) {
     detail::require_finite(p.projection, "projection matrix");
     if (!detail::all_finite(p.global_ambient)) throw error("global ambient is not finite");
     validate(p.material);
+    if (!std::isfinite(p.alpha_cutoff)) throw error("Pipeline::alpha_cutoff is not finite");
+    if (p.texture != nullptr) validate(p.sampler);
     for (std::size_t i = 0; i < p.lights.size(); ++i) validate(p.lights[i], "light " + std::to_string(i));
 }
 

@@ -56,7 +56,34 @@ inline int thread_count(int threads) {
 }
 Stats draw_clip(Framebuffer& fb, std::span<const ClipVertex> vertices, std::span<const std::uint32_t> indices,
                 bool triangle_list, const Options& o);
+
+// What the built-in lighting reads of a pipeline (the viewport and clip
+// volume are the framebuffer's, set at flush).
+inline void vertex_uniforms(const Pipeline& p, VertexUniforms& u) {
+    const VertexTransform t({p.model, p.view, p.projection});
+    u.mvp = t.model_view_projection;
+    u.model_view = t.model_view;
+    u.normal = t.normal;
+    u.lighting = p.lighting;
+    u.per_pixel = p.lighting && p.options.shading == Shading::phong;
+    u.model = p.lighting_model;
+    u.material = p.material;
+    u.global_ambient = p.global_ambient;
+    u.lights = eye_space_lights(p);
+    u.lights_prepared = prepare_lights(u.material, u.lights);
+    u.texture = p.texture;
+    u.sampler = p.sampler;
+    u.alpha_cutoff = p.alpha_cutoff;
+}
 }  // namespace fast
+
+namespace detail {
+// A textured draw needs texture coordinates (both paths check it first).
+inline void check_texture_coordinates(const Mesh& mesh, const Pipeline& p) {
+    if (p.texture != nullptr && mesh.texcoords.empty() && !mesh.positions.empty())
+        throw error("Pipeline::texture is set but the mesh has no texture coordinates (Mesh::texcoords)");
+}
+}  // namespace detail
 
 // Where the last flush() spent its time (wall clock, milliseconds): the
 // vertex stage and binning (one stage, see above), and the bands.
@@ -104,6 +131,7 @@ public:
     void draw(const Mesh& mesh, const Pipeline& p) {
         validate_structure(mesh, p.lighting);  // the index values are checked by binning, with index_error
         validate(p);
+        detail::check_texture_coordinates(mesh, p);
         check_options(p.options, true);  // blending and masks: through the lighting programs
         fast::FastDraw& d = next_draw();
         d.mesh = &mesh;
@@ -112,20 +140,11 @@ public:
         d.indices = mesh.indices.data();
         d.index_count = mesh.indices.size();
         d.vertex_count = mesh.positions.size();
-        const VertexTransform t({p.model, p.view, p.projection});
-        d.uniforms.mvp = t.model_view_projection;
-        d.uniforms.model_view = t.model_view;
-        d.uniforms.normal = t.normal;
-        d.uniforms.lighting = p.lighting;
-        d.uniforms.per_pixel = p.lighting && p.options.shading == Shading::phong;
-        d.uniforms.model = p.lighting_model;
-        d.uniforms.material = p.material;
-        d.uniforms.global_ambient = p.global_ambient;
-        d.uniforms.lights = eye_space_lights(p);
-        d.uniforms.lights_prepared = fast::prepare_lights(d.uniforms.material, d.uniforms.lights);
+        fast::vertex_uniforms(p, d.uniforms);
         queue_draw(d, p.options);
         const Options& o = p.options;
-        if (o.blend != BlendMode::none || !o.colour_mask.all() || (p.lighting && p.material.alpha != 1.0f))
+        if (o.blend != BlendMode::none || !o.colour_mask.all() || (p.lighting && p.material.alpha != 1.0f) ||
+            p.needs_program())
             use_lit_program(d);
     }
     // A temporary mesh would be gone before flush() reads it.
@@ -158,6 +177,7 @@ public:
         d.uniforms.per_pixel = false;
         d.uniforms.lights.clear();
         d.uniforms.lights_prepared.clear();
+        d.uniforms.texture = nullptr;
         d.program = &k;
         d.program_uniforms = uniforms;
         d.program_flat = detail::flat_varyings(k, o.shading == Shading::flat);
@@ -389,7 +409,8 @@ private:
             k = detail::ProgramTable<detail::GouraudUniforms>::for_width(w);
         }
         d.program = k;
-        d.program_flat = detail::flat_varyings(*k, d.raster.shading == Shading::flat);
+        d.program_flat = detail::flat_varyings(*k, d.raster.shading == Shading::flat) |
+                         detail::unused_texcoords(d.uniforms, d.uniforms.per_pixel);
     }
 
     // The slot of the next draw; it is queued (draws_used_ counts it) by queue_draw only.

@@ -17,6 +17,7 @@
 
 #include "../clip.hpp"
 #include "../lighting.hpp"
+#include "../texture.hpp"
 #include "../mesh.hpp"
 #include "../setup.hpp"
 #include "../vertex.hpp"
@@ -131,6 +132,11 @@ struct VertexUniforms {
     glm::vec3 global_ambient{0.2f};
     std::vector<Light> lights;                   // eye space
     std::vector<PreparedLight> lights_prepared;  // prepare_lights(material, lights): what illuminate reads
+    // Pipeline's diffuse texture (null: none), its sampler and alpha cutoff:
+    // read by the built-in lighting's programs only.
+    const Texture* texture = nullptr;
+    Sampler sampler{};
+    float alpha_cutoff = 0.0f;
 };
 
 }  // namespace scanrast::fast
@@ -139,10 +145,23 @@ namespace scanrast::detail {
 // The uniforms of the built-in lighting's programs (programs/gouraud.hpp
 // and phong.hpp): a draw's vertex uniforms, and whether its mesh has
 // colours (drawn unlit, else the material's diffuse colour).
+// `texcoord_varying`: the first of the program's two texture-coordinate
+// varyings, flat (constant 0, nothing to interpolate) in a draw without a
+// texture.
 struct GouraudUniforms {
+    static constexpr int texcoord_varying = 3;
     const fast::VertexUniforms* lit = nullptr;
     bool mesh_colours = false;
 };
-struct PhongUniforms : GouraudUniforms {};
+struct PhongUniforms : GouraudUniforms {
+    static constexpr int texcoord_varying = 6;
+};
+
+// The flat mask of the texture-coordinate varyings of a built-in lighting
+// program (Phong's where `per_pixel`) in a draw without a texture.
+inline std::uint32_t unused_texcoords(const fast::VertexUniforms& v, bool per_pixel) noexcept {
+    if (v.texture != nullptr) return 0;
+    return 3u << (per_pixel ? PhongUniforms::texcoord_varying : GouraudUniforms::texcoord_varying);
+}
 }  // namespace scanrast::detail
 #endif  // SCANRAST_CXX20

@@ -145,11 +145,12 @@ template <int V> struct ProgramPlanes {
     scanrast::detail::Gradients gradients;
 };
 
-// Whether varying k is flat: by its qualifier, or, for a program that
-// takes its shading from Options (program.hpp), because the draw is flat.
+// Whether varying k is flat: by its qualifier, or, for a program whose
+// draws may make varyings flat (detail::flat_per_draw, program.hpp),
+// because the draw's mask says so.
 template <class P, int V> SCANRAST_LANE_INLINE bool is_flat(const ProgramPlanes<V>& p, int k) {
     if (P::varyings[std::size_t(k)] == Qualifier::flat) return true;
-    if constexpr (scanrast::detail::shading_from_options<P>) return (p.flat_mask >> k & 1u) != 0;
+    if constexpr (scanrast::detail::flat_per_draw<P>) return (p.flat_mask >> k & 1u) != 0;
     return false;
 }
 template <class P>

@@ -204,4 +204,19 @@ SCANRAST_LANE_INLINE void sample(const Texture& tex, const Sampler& sm, const Fr
                        ddy(in, k), ddy(in, k + 1), out);
 }
 
+// How the built-in lighting's fragments end (programs/gouraud.hpp,
+// phong.hpp): GL_MODULATE by Pipeline::texture at varyings k and k + 1,
+// then the alpha test (Pipeline::alpha_cutoff: alpha below it discarded).
+template <int V>
+SCANRAST_LANE_INLINE void modulate_and_test(const VertexUniforms& v, const FragmentIn<Lanes, V>& in, int k,
+                                            FragmentOut<Lanes>& out) {
+    if (v.texture != nullptr) {
+        simd::F texel[4];
+        sample(*v.texture, v.sampler, in, k, texel);
+        SCANRAST_UNROLL
+        for (int c = 0; c < 4; ++c) out.colour[c] = out.colour[c] * texel[c];
+    }
+    if (v.alpha_cutoff > 0.0f) out.discard = out.discard | (out.colour[3] < simd::F::set1(v.alpha_cutoff));
+}
+
 }  // namespace scanrast::fast::SCANRAST_PASS_NS
