@@ -456,10 +456,15 @@ TEST_CASE("texture sampling in a program: the fast path's lanes sample as the re
     const unsigned seed = 20261222;
     CAPTURE(seed);
     std::mt19937 rng(seed);
-    const int tw = 37, th = 23;
+    // Odd sizes, and powers of two (whose repeat the lanes reduce by a mask),
+    // translucent and opaque (whose alpha they do not unpack).
+    for (const glm::ivec2 size : {glm::ivec2(37, 23), glm::ivec2(32, 16)}) {
+    const int tw = size.x, th = size.y;
+    CAPTURE(tw);
     std::vector<Rgba8> texels(std::size_t(tw * th));
     for (Rgba8& t : texels)
-        t = {std::uint8_t(rng() & 255u), std::uint8_t(rng() & 255u), std::uint8_t(rng() & 255u), 255};
+        t = {std::uint8_t(rng() & 255u), std::uint8_t(rng() & 255u), std::uint8_t(rng() & 255u),
+             std::uint8_t(tw == 32 ? 255u : rng() & 255u)};
     const Texture tex(tw, th, texels);
     const Mesh m = test_quad();
     TexturedUniforms u;
@@ -508,6 +513,7 @@ TEST_CASE("texture sampling in a program: the fast path's lanes sample as the re
                 if (min == Filter::linear || min == Filter::nearest || min == Filter::linear_mipmap_linear)
                     CHECK(far_off * 500 <= covered);
             }
+    }
 }
 
 TEST_CASE("the built-in lighting's diffuse texture: GL_MODULATE, the alpha test, both paths alike") {

@@ -74,6 +74,7 @@ scanrast::Stats check_fast_matches_reference(const scanrast::Mesh& m, const scan
 
 TEST_CASE("every standard scene: the fast path matches the reference") {
     for (const std::string_view name : scanrast::scene_names) {
+        if (name == "textured") continue;  // its own case below: sampled in float, not double
         for (const scanrast::LightingModel model : {scanrast::LightingModel::opengl, scanrast::LightingModel::phong}) {
             CAPTURE(name);
             CAPTURE(int(model));
@@ -92,6 +93,35 @@ TEST_CASE("every standard scene: the fast path matches the reference") {
             if (name == "dense" || name == "fill" || name == "blend") break;  // the phong run of these adds little
         }
     }
+}
+
+TEST_CASE("the textured scene: the fast path covers the reference's pixels, texels within 1/255 almost everywhere") {
+    // At half size (a quarter of the pixels: the reference samples one at a
+    // time). The fast path's footprint is computed in float where the
+    // reference's is in double, so at a few pixels on a mip level's boundary
+    // trilinear weights differ slightly.
+    const scanrast::Scene s = scanrast::make_scene("textured");
+    Framebuffer ref(s.width / 2, s.height / 2), fast(s.width / 2, s.height / 2);
+    scanrast::Options ro;
+    ro.path = scanrast::Path::reference;
+    const scanrast::Stats rs = scanrast::render(s, ref, scanrast::LightingModel::opengl, ro);
+    const scanrast::Stats fs = scanrast::render(s, fast, scanrast::LightingModel::opengl, scanrast::Options{});
+    test_support::check_same_stats(fs, rs);
+    int covered = 0, off = 0, far_off = 0, depth_off = 0;
+    for (int y = 0; y < ref.height(); ++y)
+        for (int x = 0; x < ref.width(); ++x) {
+            depth_off += std::abs(fast.depth(x, y) - ref.depth(x, y)) > 1e-6f;
+            if (ref.depth(x, y) == 1.0f) continue;
+            ++covered;
+            const scanrast::Rgba8 a = fast.colour(x, y), b = ref.colour(x, y);
+            const int most = std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b), std::abs(a.a - b.a)});
+            off += most > 1;
+            far_off += most > 8;
+        }
+    CHECK(covered > 200000);
+    CHECK(depth_off == 0);
+    CHECK(off * 1000 <= covered);
+    CHECK(far_off == 0);
 }
 
 TEST_CASE("random meshes, every option: the fast path matches the reference") {

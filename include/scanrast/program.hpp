@@ -123,6 +123,10 @@ template <class L, int N> struct FragmentIn {
     // For ddx and ddy: the triangle's gradients, and 1/q at each lane.
     const detail::Gradients* gradients = nullptr;
     typename L::F inv_q;
+    // The lanes that are fragments (covered, past the depth test); the
+    // others are helper lanes, whose results are dropped and which sample()
+    // does not sample.
+    typename L::M active;
 };
 
 // What it writes: RGBA (blended and stored as Options::blend and the

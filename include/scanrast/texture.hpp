@@ -116,8 +116,20 @@ inline int mip_level_count(int width, int height) noexcept {
 namespace detail {
 struct TextureLevel {
     int width = 0, height = 0;
-    std::vector<Rgba8> rgba8;        // an rgba8 texture's texels, rows from t = 0
+    // An rgba8 texture's texels, rows from t = 0, are at `offset` in the
+    // texture's one array of every level (which the fast path gathers from
+    // with one index per lane, whatever level each lane reads).
+    std::size_t offset = 0;
     std::vector<glm::vec4> rgba32f;  // an rgba32f texture's
+};
+
+// Each level's size and place in the texture's array as int32 (at most 15
+// levels, 16384^2 x 4/3 texels in all): the tables the fast path gathers
+// from when the lanes of a vector read different levels.
+struct LevelGeometry {
+    std::array<std::int32_t, 16> width{}, height{}, offset{};
+    bool power_of_two = false;  // level 0's width and height (so every level's)
+    bool opaque = false;        // rgba8 with every alpha 255 (so every level's)
 };
 
 // The source texels one destination texel of a level weighs along one axis
@@ -145,7 +157,10 @@ inline int byte_channel(const Rgba8& p, int c) noexcept {
 }
 
 // Level k + 1 from level k.
-inline TextureLevel next_mip_level(const TextureLevel& src, TextureFormat format, bool srgb) {
+// The level after `src`; rgba8 texels are read from src8 and written to dst8
+// (the next level's place in the texture's array, sized by the caller).
+inline TextureLevel next_mip_level(const TextureLevel& src, const Rgba8* src8, TextureFormat format, bool srgb,
+                                   Rgba8* dst8) {
     TextureLevel dst;
     dst.width = std::max(1, src.width / 2);
     dst.height = std::max(1, src.height / 2);
@@ -154,10 +169,7 @@ inline TextureLevel next_mip_level(const TextureLevel& src, TextureFormat format
     std::array<double, 256> decoded{};
     if (srgb)
         for (std::size_t b = 0; b < decoded.size(); ++b) decoded[b] = srgb_to_linear(double(b) / 255.0);
-    if (format == TextureFormat::rgba32f)
-        dst.rgba32f.resize(count);
-    else
-        dst.rgba8.resize(count);
+    if (format == TextureFormat::rgba32f) dst.rgba32f.resize(count);
     for (int j = 0; j < dst.height; ++j) {
         const BoxTaps ty = box_taps(src.height, j);
         for (int i = 0; i < dst.width; ++i) {
@@ -183,25 +195,25 @@ inline TextureLevel next_mip_level(const TextureLevel& src, TextureFormat format
                     for (int b = 0; b < ty.count; ++b)
                         for (int a = 0; a < tx.count; ++a)
                             sum += double(tx.weight[std::size_t(a)] * ty.weight[std::size_t(b)]) *
-                                   decoded[std::size_t(byte_channel(src.rgba8[at(tx.first + a, ty.first + b)], c))];
+                                   decoded[std::size_t(byte_channel(src8[at(tx.first + a, ty.first + b)], c))];
                     result[std::size_t(c)] = linear_to_srgb8(sum / double(denominator));
                 } else if (two_step) {
                     const auto avg = [](int x, int y) { return (x + y + 1) >> 1; };
-                    const int p00 = byte_channel(src.rgba8[at(tx.first, ty.first)], c);
-                    const int p10 = byte_channel(src.rgba8[at(i1, ty.first)], c);
-                    const int p01 = byte_channel(src.rgba8[at(tx.first, j1)], c);
-                    const int p11 = byte_channel(src.rgba8[at(i1, j1)], c);
+                    const int p00 = byte_channel(src8[at(tx.first, ty.first)], c);
+                    const int p10 = byte_channel(src8[at(i1, ty.first)], c);
+                    const int p01 = byte_channel(src8[at(tx.first, j1)], c);
+                    const int p11 = byte_channel(src8[at(i1, j1)], c);
                     result[std::size_t(c)] = static_cast<std::uint8_t>(avg(avg(p00, p10), avg(p01, p11)));
                 } else {
                     std::int64_t sum = 0;  // at most 255 x 16383^2: no overflow
                     for (int b = 0; b < ty.count; ++b)
                         for (int a = 0; a < tx.count; ++a)
                             sum += std::int64_t(tx.weight[std::size_t(a)]) * ty.weight[std::size_t(b)] *
-                                   byte_channel(src.rgba8[at(tx.first + a, ty.first + b)], c);
+                                   byte_channel(src8[at(tx.first + a, ty.first + b)], c);
                     result[std::size_t(c)] = static_cast<std::uint8_t>((2 * sum + denominator) / (2 * denominator));
                 }
             }
-            dst.rgba8[out] = {result[0], result[1], result[2], result[3]};
+            dst8[out] = {result[0], result[1], result[2], result[3]};
         }
     }
     return dst;
@@ -217,8 +229,10 @@ public:
     Texture(int width, int height, std::span<const Rgba8> texels, TextureOptions options = {})
         : format_(TextureFormat::rgba8), srgb_(options.srgb) {
         check_texels(width, height, texels.size());
-        levels_.push_back({width, height, std::vector<Rgba8>(texels.begin(), texels.end()), {}});
+        rgba8_.assign(texels.begin(), texels.end());
+        levels_.push_back({width, height, 0, {}});
         if (options.mipmaps) generate_mipmaps();
+        index_levels();
     }
     // Float texels, stored as they are (HDR values and NaN too). sRGB is for
     // 8-bit texels only: options.srgb throws.
@@ -226,16 +240,30 @@ public:
         : format_(TextureFormat::rgba32f), srgb_(false) {
         if (options.srgb) throw error("texture: sRGB decoding is for rgba8 texels, not rgba32f");
         check_texels(width, height, texels.size());
-        levels_.push_back({width, height, {}, std::vector<glm::vec4>(texels.begin(), texels.end())});
+        levels_.push_back({width, height, 0, std::vector<glm::vec4>(texels.begin(), texels.end())});
         if (options.mipmaps) generate_mipmaps();
+        index_levels();
     }
 
     // Builds levels 1 .. mip_level_count - 1 from level 0, once: a texture
     // that has them is left as it is.
     void generate_mipmaps() {
         const int n = mip_level_count(width(), height());
+        if (levels() == n) return;
         levels_.reserve(std::size_t(n));
-        while (int(levels_.size()) < n) levels_.push_back(detail::next_mip_level(levels_.back(), format_, srgb_));
+        // Every level's place first: the array does not move while levels are written into it.
+        std::vector<std::size_t> offsets{0};
+        for (int w = width(), h = height(), k = 1; k <= n; ++k, w = std::max(1, w / 2), h = std::max(1, h / 2))
+            offsets.push_back(offsets.back() + std::size_t(w) * std::size_t(h));
+        if (format_ == TextureFormat::rgba8) rgba8_.resize(offsets.back());
+        while (int(levels_.size()) < n) {
+            const std::size_t k = levels_.size();
+            Rgba8* const base = rgba8_.data();  // null for rgba32f textures, which do not read it
+            levels_.push_back(detail::next_mip_level(levels_.back(), base ? base + offsets[k - 1] : nullptr, format_,
+                                                     srgb_, base ? base + offsets[k] : nullptr));
+            levels_.back().offset = offsets[k];
+        }
+        index_levels();
     }
 
     TextureFormat format() const noexcept { return format_; }
@@ -248,7 +276,14 @@ public:
     int height(int level = 0) const noexcept { return level_at(level).height; }
 
     // A level's texels as stored, rows from t = 0 (empty for the other format).
-    std::span<const Rgba8> texels_rgba8(int level = 0) const noexcept { return level_at(level).rgba8; }
+    std::span<const Rgba8> texels_rgba8(int level = 0) const noexcept {
+        if (format_ != TextureFormat::rgba8) return {};
+        const detail::TextureLevel& l = level_at(level);
+        return std::span<const Rgba8>(rgba8_).subspan(l.offset, std::size_t(l.width) * std::size_t(l.height));
+    }
+    // Every level's rgba8 texels in one array, level k's at level_at(k).offset.
+    const Rgba8* rgba8_levels() const noexcept { return rgba8_.data(); }
+    const detail::LevelGeometry& level_geometry() const noexcept { return geometry_; }
     std::span<const glm::vec4> texels_rgba32f(int level = 0) const noexcept { return level_at(level).rgba32f; }
 
     // Texel (i, j) of a level as a sample reads it: float RGBA, bytes / 255,
@@ -262,7 +297,7 @@ public:
     glm::vec4 fetch(const detail::TextureLevel& l, int i, int j) const noexcept {
         const std::size_t k = std::size_t(j) * std::size_t(l.width) + std::size_t(i);
         if (format_ == TextureFormat::rgba32f) return l.rgba32f[k];
-        const Rgba8 p = l.rgba8[k];
+        const Rgba8 p = rgba8_[l.offset + k];
         if (!srgb_) return load_colour(p);
         const std::array<float, 256>& decode = srgb_decode_table();
         return {decode[p.r], decode[p.g], decode[p.b], float(p.a) / 255.0f};
@@ -272,6 +307,17 @@ public:
     }
 
 private:
+    void index_levels() noexcept {
+        for (std::size_t k = 0; k < levels_.size(); ++k) {
+            geometry_.width[k] = levels_[k].width;
+            geometry_.height[k] = levels_[k].height;
+            geometry_.offset[k] = std::int32_t(levels_[k].offset);
+        }
+        const auto pow2 = [](int n) { return (n & (n - 1)) == 0; };
+        geometry_.power_of_two = pow2(width()) && pow2(height());
+        geometry_.opaque = format_ == TextureFormat::rgba8 &&
+                           std::all_of(rgba8_.begin(), rgba8_.end(), [](const Rgba8& p) { return p.a == 255; });
+    }
     static void check_texels(int width, int height, std::size_t count) {
         validate_size(width, height, "texture");
         const std::size_t needed = std::size_t(width) * std::size_t(height);
@@ -284,6 +330,8 @@ private:
     TextureFormat format_;
     bool srgb_;
     std::vector<detail::TextureLevel> levels_;
+    std::vector<Rgba8> rgba8_;  // an rgba8 texture's levels, one after the other
+    detail::LevelGeometry geometry_;
 };
 
 // GL's texture filters (glTexParameter GL_TEXTURE_MIN_FILTER / MAG_FILTER);

@@ -374,6 +374,7 @@ SCANRAST_LANE_INLINE unsigned shade(const typename P::Uniforms& u, const PixelSt
         if (!pass.any()) return 0;
     }
     interpolate(in);
+    in.active = pass;
     in.x = F::ramp() + F::set1(float(x) + 0.5f);
     in.z = z;
     FragmentOut<Lanes> out;
@@ -678,6 +679,7 @@ inline bool reference_fragment(const void* uniforms, const scanrast::detail::Ref
     in.x = F::set1(f.x), in.y = F::set1(f.y), in.z = F::set1(f.z);
     in.front_facing = f.front_facing;
     in.primitive = f.primitive;
+    in.active = simd::M::first(1);
     FragmentOut<Lanes> out;
     for (int i = 0; i < 4; ++i) out.colour[i] = F::set1(0.0f);
     out.discard = simd::M::first(0);

@@ -22,69 +22,111 @@ using simd::I;
 using simd::M;
 constexpr int N = simd::width;
 
-// The texel index along one axis of `size` texels for integer-valued c
-// (|c| < 2^22), as detail::wrap_texel; -1 or `size` where the border shows.
-SCANRAST_LANE_INLINE I wrap_lanes(Wrap wrap, F c, int size) {
-    const F n = F::set1(float(size));
+// One axis of the level each lane reads: its size in texels (as int and
+// float) and the reciprocal the wrap reduces by, exactly as the scalar
+// wrap's float(1 / size).
+struct Axis {
+    I size;
+    F n, inv_n;
+};
+SCANRAST_LANE_INLINE Axis axis(I size) {
+    const F n = simd::to_float(size);
+    return {size, n, F::set1(1.0f) / n};
+}
+SCANRAST_LANE_INLINE Axis axis(int size) {
+    return {I::set1(size), F::set1(float(size)), F::set1(1.0f / float(size))};
+}
+
+// The texel index along one axis for integer-valued c (|c| < 2^22), as
+// detail::wrap_texel; -1 or `size` where the border shows. `pow2`: the
+// size is a power of two, so repeat is c mod size in two's complement.
+SCANRAST_LANE_INLINE I wrap_lanes(Wrap wrap, F c, const Axis& a, bool pow2) {
     switch (wrap) {
         case Wrap::repeat: {
-            F r = c - simd::floor(c * F::set1(1.0f / float(size))) * n;  // c mod size, then set right at the ends
-            r = simd::select(r < F::set1(0.0f), r + n, r);
-            r = simd::select(r >= n, r - n, r);
+            if (pow2) return simd::truncate_to_int(c) & (a.size - I::set1(1));
+            F r = c - simd::floor(c * a.inv_n) * a.n;  // c mod size, then set right at the ends
+            r = simd::select(r < F::set1(0.0f), r + a.n, r);
+            r = simd::select(r >= a.n, r - a.n, r);
             return simd::truncate_to_int(r);
         }
         case Wrap::mirrored_repeat: {
-            const F n2 = F::set1(2.0f * float(size));
-            F r = c - simd::floor(c * F::set1(0.5f / float(size))) * n2;
+            const F n2 = a.n + a.n;
+            F r = c - simd::floor(c * (F::set1(0.5f) * a.inv_n)) * n2;
             r = simd::select(r < F::set1(0.0f), r + n2, r);
             r = simd::select(r >= n2, r - n2, r);
-            const I a = simd::truncate_to_int(r) - I::set1(size);
-            const I mirror = simd::as_int(simd::select(a >= I::set1(0), simd::as_float(a),
-                                                       simd::as_float(I::set1(-1) - a)));  // a, or -(1 + a)
-            return I::set1(size - 1) - mirror;
+            const I m = simd::truncate_to_int(r) - a.size;
+            const I mirror = simd::as_int(simd::select(m >= I::set1(0), simd::as_float(m),
+                                                       simd::as_float(I::set1(-1) - m)));  // m, or -(1 + m)
+            return a.size - I::set1(1) - mirror;
         }
-        case Wrap::clamp_to_border: return simd::truncate_to_int(simd::min(simd::max(c, F::set1(-1.0f)), n));
+        case Wrap::clamp_to_border: return simd::truncate_to_int(simd::min(simd::max(c, F::set1(-1.0f)), a.n));
         case Wrap::clamp_to_edge: break;
     }
-    return simd::truncate_to_int(simd::min(simd::max(c, F::set1(0.0f)), F::set1(float(size - 1))));
+    return simd::truncate_to_int(simd::min(simd::max(c, F::set1(0.0f)), a.n - F::set1(1.0f)));
 }
 
-// One level's filtered colour at (s, t) for the lanes of `m`: bilinear
-// where `linear`, else the nearest texel (the same four taps, weights 1, 0).
-SCANRAST_LANE_INLINE void filter_level(const Texture& tex, int level, const Sampler& sm, F s, F t, M linear, M m,
-                                       F (&out)[4]) {
-    const detail::TextureLevel& l = tex.level_at(level);
-    const F u = s * F::set1(float(l.width)), v = t * F::set1(float(l.height));
+// The filtered colour at (s, t), for the lanes of `m`, of the level each
+// lane reads: `level` (one level for all of them where `uniform`, else a
+// level per lane, their sizes and places gathered from the texture's
+// tables). Bilinear where `linear`, else the nearest texel (the same four
+// taps, weights 1, 0). Texels are weighted as bytes and scaled by 1/255
+// once.
+SCANRAST_LANE_INLINE void filter_levels(const Texture& tex, I level, bool uniform, const Sampler& sm, F s, F t,
+                                        M linear, M m, F (&out)[4]) {
+    I offset;
+    Axis ax, ay;
+    if (uniform) {
+        alignas(64) std::int32_t lv[N];
+        level.store(lv);
+        const detail::TextureLevel& l = tex.level_at(lv[std::countr_zero(m.bits())]);
+        ax = axis(l.width), ay = axis(l.height), offset = I::set1(std::int32_t(l.offset));
+    } else {
+        const detail::LevelGeometry& g = tex.level_geometry();
+        ax = axis(I::gather(g.width.data(), level)), ay = axis(I::gather(g.height.data(), level));
+        offset = I::gather(g.offset.data(), level);
+    }
     // Clamp modes: clamped to [-1, size + 1] first, as safe_texel_coordinate.
-    const auto safe = [](F c, Wrap w, int size) {
+    const auto safe = [](F c, Wrap w, const Axis& a) {
         if (w == Wrap::repeat || w == Wrap::mirrored_repeat) return c;
-        return simd::min(simd::max(c, F::set1(-1.0f)), F::set1(float(size) + 1.0f));
+        return simd::min(simd::max(c, F::set1(-1.0f)), a.n + F::set1(1.0f));
     };
-    const F x = safe(u, sm.wrap_s, l.width) - simd::select(linear, F::set1(0.5f), F::set1(0.0f));
-    const F y = safe(v, sm.wrap_t, l.height) - simd::select(linear, F::set1(0.5f), F::set1(0.0f));
+    const F half = simd::select(linear, F::set1(0.5f), F::set1(0.0f));
+    const F x = safe(s * ax.n, sm.wrap_s, ax) - half, y = safe(t * ay.n, sm.wrap_t, ay) - half;
     const F fx = simd::floor(x), fy = simd::floor(y);
     const F alpha = simd::select(linear, x - fx, F::set1(0.0f)), beta = simd::select(linear, y - fy, F::set1(0.0f));
-    const I i0 = wrap_lanes(sm.wrap_s, fx, l.width), i1 = wrap_lanes(sm.wrap_s, fx + F::set1(1.0f), l.width);
-    const I j0 = wrap_lanes(sm.wrap_t, fy, l.height), j1 = wrap_lanes(sm.wrap_t, fy + F::set1(1.0f), l.height);
-    const I w = I::set1(l.width), h = I::set1(l.height), zero = I::set1(0);
-    const auto inside = [&](I i, I j) { return (i >= zero) & ~(i >= w) & (j >= zero) & ~(j >= h) & m; };
-    const glm::vec4 border = detail::border_of(tex, sm);
-    const auto* texels = reinterpret_cast<const std::int32_t*>(l.rgba8.data());
-    const F one = F::set1(1.0f);
+    const bool pow2 = tex.level_geometry().power_of_two;
+    const I i0 = wrap_lanes(sm.wrap_s, fx, ax, pow2), i1 = wrap_lanes(sm.wrap_s, fx + F::set1(1.0f), ax, pow2);
+    const I j0 = wrap_lanes(sm.wrap_t, fy, ay, pow2), j1 = wrap_lanes(sm.wrap_t, fy + F::set1(1.0f), ay, pow2);
+    const auto* texels = reinterpret_cast<const std::int32_t*>(tex.rgba8_levels());
+    const F one = F::set1(1.0f), unorm = F::set1(1.0f / 255.0f);
     const F weight[4] = {(one - alpha) * (one - beta), alpha * (one - beta), (one - alpha) * beta, alpha * beta};
     const I is[4] = {i0, i1, i0, i1}, js[4] = {j0, j0, j1, j1};
+    const I zero = I::set1(0), mask = I::set1(0xff);
+    // Only clamp_to_border reaches outside a level: the others' taps are all texels.
+    const bool border = sm.wrap_s == Wrap::clamp_to_border || sm.wrap_t == Wrap::clamp_to_border;
+    const glm::vec4 border_colour = detail::border_of(tex, sm);
+    // An opaque texture's alpha is 1 wherever no border shows: not unpacked.
+    const int channels = tex.level_geometry().opaque && !border ? 3 : 4;
+    if (channels == 3) out[3] = F::set1(255.0f);
+    const int taps = linear.any() ? 4 : 1;  // nearest everywhere: the first tap, weight 1
     SCANRAST_UNROLL
     for (int k = 0; k < 4; ++k) {
-        const M in = inside(is[k], js[k]);
-        const I index = simd::as_int(simd::select(in, simd::as_float(js[k] * w + is[k]), simd::as_float(zero)));
-        const I texel = I::gather(texels, index);
+        if (k == taps) break;
+        M in = m;
+        if (border) in = in & (is[k] >= zero) & ~(is[k] >= ax.size) & (js[k] >= zero) & ~(js[k] >= ay.size);
+        const I index = offset + js[k] * ax.size + is[k];
+        const I texel = I::gather(texels, simd::as_int(simd::select(in, simd::as_float(index), simd::as_float(zero))));
         SCANRAST_UNROLL
         for (int c = 0; c < 4; ++c) {
+            if (c == channels) break;
             const I byte = c == 0 ? texel : c == 1 ? texel.shr<8>() : c == 2 ? texel.shr<16>() : texel.shr<24>();
-            const F value = simd::select(in, program_detail::unorm8_to_float(byte & I::set1(0xff)), F::set1(border[c]));
-            out[c] = k == 0 ? weight[0] * value : out[c] + weight[k] * value;
+            F value = simd::to_float(byte & mask);
+            if (border) value = simd::select(in, value, F::set1(255.0f * border_colour[c]));
+            out[c] = k == 0 ? weight[0] * value : simd::fmadd(weight[k], value, out[c]);
         }
     }
+    SCANRAST_UNROLL
+    for (int c = 0; c < 4; ++c) out[c] = out[c] * unorm;
 }
 
 }  // namespace texture_detail
@@ -92,8 +134,10 @@ SCANRAST_LANE_INLINE void filter_level(const Texture& tex, int level, const Samp
 // GLSL's textureGrad in lanes: texture `tex` through sampler `sm` at
 // (s, t), with the texture coordinates' derivatives per pixel in x and y
 // (from ddx, ddy), into out (RGBA, float; RGBA8 texels as byte / 255).
+// Only the lanes of `active` are sampled (the others read 0).
 SCANRAST_LANE_INLINE void sample_grad(const Texture& tex, const Sampler& sm, simd::F s, simd::F t, simd::F ds_dx,
-                                      simd::F dt_dx, simd::F ds_dy, simd::F dt_dy, simd::F (&out)[4]) {
+                                      simd::F dt_dx, simd::F ds_dy, simd::F dt_dy, simd::F (&out)[4],
+                                      simd::M active = simd::M::first(simd::width)) {
     using simd::F;
     using simd::I;
     using simd::M;
@@ -109,21 +153,23 @@ SCANRAST_LANE_INLINE void sample_grad(const Texture& tex, const Sampler& sm, sim
         const auto texels = [](F d, int size) { return simd::select(d == d, d, F::set1(0.0f)) * F::set1(float(size)); };
         const F ax = texels(ds_dx, tex.width()), bx = texels(dt_dx, tex.height());
         const F ay = texels(ds_dy, tex.width()), by = texels(dt_dy, tex.height());
-        const F rho = simd::max(simd::sqrt(ax * ax + bx * bx), simd::sqrt(ay * ay + by * by));
-        scalar = scalar | ~simd::is_finite(rho) | (rho > F::set1(1e30f));
+        // rho squared (no square roots on the way to the level): log2(rho) = log2(rho^2) / 2.
+        const F rho2 = simd::max(ax * ax + bx * bx, ay * ay + by * by);
+        scalar = scalar | ~simd::is_finite(rho2) | (rho2 > F::set1(1e30f));
         // lambda = log2(rho) + bias, clamped as detail::clamp_lod (rho = 0: min_lod).
         const float bias =
             std::clamp(sm.lod_bias == sm.lod_bias ? sm.lod_bias : 0.0f, -max_texture_lod_bias, max_texture_lod_bias);
         const float lo = sm.min_lod == sm.min_lod ? sm.min_lod : -1000.0f;
         const float hi = sm.max_lod == sm.max_lod ? sm.max_lod : 1000.0f;
-        const M zero_rho = rho == F::set1(0.0f);
-        lambda = simd::log2(simd::select(zero_rho, F::set1(1.0f), rho)) + F::set1(bias);
+        const M zero_rho = rho2 == F::set1(0.0f);
+        lambda = simd::fmadd(simd::log2(simd::select(zero_rho, F::set1(1.0f), rho2)), F::set1(0.5f), F::set1(bias));
         lambda = simd::select(zero_rho, F::set1(lo), lambda);
         lambda = simd::min(simd::max(lambda, F::set1(lo)), F::set1(hi));
     }
     SCANRAST_UNROLL
     for (int c = 0; c < 4; ++c) out[c] = F::set1(0.0f);
-    const M gathered = ~scalar;
+    scalar = scalar & active;  // helper lanes (outside the triangle, say) may hold any coordinates
+    const M gathered = ~scalar & active;
     if (gathered.any()) {
         // Each lane's two taps (level, weight): magnified lanes take level 0
         // with the mag filter; the min filter's level(s) as GL selects them.
@@ -158,22 +204,18 @@ SCANRAST_LANE_INLINE void sample_grad(const Texture& tex, const Sampler& sm, sim
         level0 = simd::as_int(simd::select(mag, simd::as_float(I::set1(0)), simd::as_float(level0)));
         frac = simd::select(mag, F::set1(0.0f), frac);
         const M second = gathered & (frac > F::set1(0.0f));
-        // The lanes of each level present, a level at a time (neighbouring
-        // pixels mostly share theirs).
-        const auto accumulate = [&](M lanes_of, I base_level, F weight) {
-            M left = lanes_of;
+        // One pass per level of the filter (two for trilinear), each lane at
+        // its own level: one level for the vector where its lanes agree
+        // (neighbouring pixels mostly do), else gathered per lane.
+        const auto accumulate = [&](M lanes_of, I lane_level, F weight) {
             alignas(64) std::int32_t lv[N];
-            base_level.store(lv);
-            while (left.any()) {
-                const int first = std::countr_zero(left.bits());
-                const int level = lv[first];
-                const M these = left & (base_level >= I::set1(level)) & (I::set1(level) >= base_level);
-                F c[4];
-                filter_level(tex, level, sm, s, t, linear, these, c);
-                SCANRAST_UNROLL
-                for (int k = 0; k < 4; ++k) out[k] = simd::select(these, out[k] + weight * c[k], out[k]);
-                left = left & ~these;
-            }
+            lane_level.store(lv);
+            const I first = I::set1(lv[std::countr_zero(lanes_of.bits())]);
+            const bool uniform = (lanes_of & ~((lane_level >= first) & (first >= lane_level))).bits() == 0;
+            F c[4];
+            filter_levels(tex, lane_level, uniform, sm, s, t, linear, lanes_of, c);
+            SCANRAST_UNROLL
+            for (int k = 0; k < 4; ++k) out[k] = simd::select(lanes_of, simd::fmadd(weight, c[k], out[k]), out[k]);
         };
         accumulate(gathered, level0, F::set1(1.0f) - frac);
         if (second.any()) accumulate(second, level0 + I::set1(1), frac);
@@ -201,7 +243,7 @@ template <int V>
 SCANRAST_LANE_INLINE void sample(const Texture& tex, const Sampler& sm, const FragmentIn<Lanes, V>& in, int k,
                                  simd::F (&out)[4]) {
     lanes::sample_grad(tex, sm, in.varying[std::size_t(k)], in.varying[std::size_t(k) + 1], ddx(in, k), ddx(in, k + 1),
-                       ddy(in, k), ddy(in, k + 1), out);
+                       ddy(in, k), ddy(in, k + 1), out, in.active);
 }
 
 // How the built-in lighting's fragments end (programs/gouraud.hpp,
