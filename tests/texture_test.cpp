@@ -172,6 +172,27 @@ TEST_CASE("the mip chain has GL's sizes: each level max(1, floor(size / 2)) per 
     CHECK(lazy.levels() == 4);
 }
 
+TEST_CASE("set_level replaces one level's texels (glTexImage2D at a level); wrong level, count or format refused") {
+    Texture t(4, 2, std::vector<Rgba8>(8, Rgba8{10, 20, 30, 255}), {.mipmaps = false});
+    t.set_level(1, std::vector<Rgba8>(2, Rgba8{255, 0, 0, 255}));  // builds the chain first
+    REQUIRE(t.levels() == 3);
+    CHECK(t.texel(0, 3, 1) == glm::vec4(10, 20, 30, 255) / 255.0f);
+    CHECK(t.texel(1, 1, 0) == glm::vec4(1, 0, 0, 1));
+    CHECK(t.texel(2, 0, 0) == glm::vec4(10, 20, 30, 255) / 255.0f);  // the others are left as they were
+    // A sample at level 1 (lambda 1, nearest_mipmap_nearest) reads the new texels.
+    const Sampler s{.min_filter = Filter::nearest_mipmap_nearest};
+    CHECK(scanrast::sample(t, s, {0.3f, 0.6f}, 1.0f) == glm::vec4(1, 0, 0, 1));
+    CHECK_THROWS_WITH_AS(t.set_level(3, std::vector<Rgba8>(1)), doctest::Contains("level 3 is outside 0 .. 2"),
+                         scanrast::error);
+    CHECK_THROWS_WITH_AS(t.set_level(-1, std::vector<Rgba8>(1)), doctest::Contains("outside"), scanrast::error);
+    CHECK_THROWS_WITH_AS(t.set_level(1, std::vector<Rgba8>(3)), doctest::Contains("texel count 3"), scanrast::error);
+    CHECK_THROWS_WITH_AS(t.set_level(2, std::vector<glm::vec4>(1)), doctest::Contains("rgba32f texels"),
+                         scanrast::error);
+    Texture f(2, 2, std::vector<glm::vec4>(4, glm::vec4(0.5f)));
+    f.set_level(1, std::vector<glm::vec4>(1, glm::vec4(2.0f)));
+    CHECK(f.texel(1, 0, 0) == glm::vec4(2.0f));
+}
+
 TEST_CASE("even sizes: the 2x2 box rounded in two steps, avg(avg(P00, P10), avg(P01, P11)), as SCENES.md states") {
     // By hand: 0, 0 / 0, 1 gives avg(0, avg(0, 1) = 1) = 1, where a singly rounded (0 + 0 + 0 + 1 + 2) >> 2 is 0.
     const std::vector<Rgba8> quad{{0, 10, 255, 255}, {0, 20, 254, 255}, {0, 31, 0, 0}, {1, 40, 1, 1}};

@@ -238,6 +238,21 @@ public:
         while (int(levels_.size()) < n) levels_.push_back(detail::next_mip_level(levels_.back(), format_, srgb_));
     }
 
+    // Replaces the texels of one level (GL's glTexImage2D at that level,
+    // with the chain's size), for chains not filtered from level 0: a
+    // texture whose levels are flat distinct colours shows which level a
+    // pixel reads. Builds the chain first where it is not there. Throws
+    // scanrast::error for a level outside the chain, a texel count other
+    // than the level's width x height, or texels of the other format.
+    void set_level(int level, std::span<const Rgba8> texels) {
+        detail::TextureLevel& l = level_to_set(level, TextureFormat::rgba8, texels.size());
+        l.rgba8.assign(texels.begin(), texels.end());
+    }
+    void set_level(int level, std::span<const glm::vec4> texels) {
+        detail::TextureLevel& l = level_to_set(level, TextureFormat::rgba32f, texels.size());
+        l.rgba32f.assign(texels.begin(), texels.end());
+    }
+
     TextureFormat format() const noexcept { return format_; }
     bool srgb() const noexcept { return srgb_; }
     // The levels there are: 1 without the chain, mip_level_count with it.
@@ -272,6 +287,23 @@ public:
     }
 
 private:
+    detail::TextureLevel& level_to_set(int level, TextureFormat format, std::size_t count) {
+        if (format != format_)
+            throw error("texture set_level: " + texture_format_name(format) + " texels for an " +
+                        texture_format_name(format_) + " texture");
+        generate_mipmaps();
+        if (level < 0 || level >= levels())
+            throw error("texture set_level: level " + std::to_string(level) + " is outside 0 .. " +
+                        std::to_string(levels() - 1));
+        detail::TextureLevel& l = levels_[std::size_t(level)];
+        const std::size_t needed = std::size_t(l.width) * std::size_t(l.height);
+        if (count != needed)
+            throw error("texture set_level: level " + std::to_string(level) + " texel count " +
+                        std::to_string(count) + " does not match its size " + std::to_string(l.width) + "x" +
+                        std::to_string(l.height) + " (" + std::to_string(needed) + " texels)");
+        return l;
+    }
+
     static void check_texels(int width, int height, std::size_t count) {
         validate_size(width, height, "texture");
         const std::size_t needed = std::size_t(width) * std::size_t(height);
