@@ -14,10 +14,10 @@
 struct Shadowed {
     using Uniforms = ShadowUniforms;
     static constexpr scanrast::Qualifier varyings[] = {
-        scanrast::Qualifier::smooth, scanrast::Qualifier::smooth, scanrast::Qualifier::smooth,   // world position
-        scanrast::Qualifier::smooth, scanrast::Qualifier::smooth, scanrast::Qualifier::smooth,   // world normal
-        scanrast::Qualifier::smooth, scanrast::Qualifier::smooth, scanrast::Qualifier::smooth,   // light clip x, y, z
-        scanrast::Qualifier::smooth};                                                            // light clip w
+        scanrast::Qualifier::smooth, scanrast::Qualifier::smooth, scanrast::Qualifier::smooth,  // world position
+        scanrast::Qualifier::smooth, scanrast::Qualifier::smooth, scanrast::Qualifier::smooth,  // world normal
+        scanrast::Qualifier::smooth, scanrast::Qualifier::smooth, scanrast::Qualifier::smooth,  // light clip x, y, z
+        scanrast::Qualifier::smooth};                                                           // light clip w
 
     template <class L>
     static void vertex(const Uniforms& u, const scanrast::VertexIn<L>& in, scanrast::VertexOut<L, 10>& out) {
@@ -39,8 +39,8 @@ struct Shadowed {
         const F zero = F::set1(0.0f), one = F::set1(1.0f);
         const V3 p{in.varying[0], in.varying[1], in.varying[2]};
         const V3 n = normalize(V3{in.varying[3], in.varying[4], in.varying[5]});
-        const V3 l = normalize(V3{F::set1(u.light_position.x), F::set1(u.light_position.y),
-                                  F::set1(u.light_position.z)} - p);
+        const V3 l =
+            normalize(V3{F::set1(u.light_position.x), F::set1(u.light_position.y), F::set1(u.light_position.z)} - p);
         const F ln = dot(n, l);
         F visibility = one;
         if (u.taps > 0) {
@@ -64,15 +64,14 @@ struct Shadowed {
                                 t + F::set1((float(j) - half) * step), zero, zero, zero, zero, texel);
                     // Window depth back to the light's eye-space distance: d = 2 f n / (f + n - z_ndc (f - n)).
                     const F z_ndc = texel[0] * F::set1(2.0f) - one;
-                    const F stored = F::set1(2.0f * u.far * u.near) /
-                                     (F::set1(u.far + u.near) - z_ndc * F::set1(u.far - u.near));
+                    const F stored =
+                        F::set1(2.0f * u.far * u.near) / (F::set1(u.far + u.near) - z_ndc * F::set1(u.far - u.near));
                     lit = lit + select(w - bias <= stored, one, zero);
                 }
             visibility = lit * F::set1(1.0f / float(u.taps * u.taps));
         }
         const F diffuse = max(ln, zero) * visibility;
-        for (int c = 0; c < 3; ++c)
-            out.colour[c] = clamp01(F::set1(u.ambient[c]) + F::set1(u.diffuse[c]) * diffuse);
+        for (int c = 0; c < 3; ++c) out.colour[c] = clamp01(F::set1(u.ambient[c]) + F::set1(u.diffuse[c]) * diffuse);
         out.colour[3] = one;
     }
 };

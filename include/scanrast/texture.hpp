@@ -298,9 +298,9 @@ private:
         detail::TextureLevel& l = levels_[std::size_t(level)];
         const std::size_t needed = std::size_t(l.width) * std::size_t(l.height);
         if (count != needed)
-            throw error("texture set_level: level " + std::to_string(level) + " texel count " +
-                        std::to_string(count) + " does not match its size " + std::to_string(l.width) + "x" +
-                        std::to_string(l.height) + " (" + std::to_string(needed) + " texels)");
+            throw error("texture set_level: level " + std::to_string(level) + " texel count " + std::to_string(count) +
+                        " does not match its size " + std::to_string(l.width) + "x" + std::to_string(l.height) + " (" +
+                        std::to_string(needed) + " texels)");
         return l;
     }
 
