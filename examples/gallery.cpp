@@ -144,7 +144,7 @@ void make_sheet(const std::vector<Picture>& pictures, const fs::path& out) {
     const int rows = std::max(1, int(pictures.size() + columns - 1) / columns);
     Framebuffer sheet(margin + columns * (tile_w + margin), title_h + rows * (tile_h + caption_h + margin) + margin);
     sheet.clear({1.0f, 1.0f, 1.0f, 1.0f});
-    draw_text(sheet, margin, 30, "scanrast: the figures of the lighting and shading lecture, and two user programs", 20,
+    draw_text(sheet, margin, 30, "scanrast: the figures of the lighting and shading lecture, user programs and textures", 20,
               ink);
     for (std::size_t k = 0; k < pictures.size(); ++k) {
         const int x = margin + int(k % columns) * (tile_w + margin);
