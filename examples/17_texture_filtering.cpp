@@ -78,7 +78,7 @@ double decode_level(glm::vec4 c, double& residual) {
 // plane, then the viewport), so the footprint's axes are the columns of the
 // quotient rule, d(s)/dx = (H_0x a_2 - a_0 H_2x) / a_2^2 with a = H (x, y, 1).
 struct Expected {
-    bool plane = false;         // the pixel centre's ray meets the plane inside its edges, away from them
+    bool plane = false;         // the rays through the pixel's four corners meet the plane inside its edges
     double lambda = 0.0;        // log2(rho), rho = max(|(du/dx, dv/dx)|, |(du/dy, dv/dy)|) in texels
     double ratio = 1.0;         // Pmax / Pmin
     double lambda_aniso = 0.0;  // log2(Pmax / N), N = min(ceil(Pmax / Pmin), 16)
@@ -86,7 +86,8 @@ struct Expected {
 
 std::vector<Expected> expected_footprints(const glm::mat4& view, const glm::mat4& projection, const Viewport& v) {
     const glm::dmat4 c = glm::dmat4(projection) * glm::dmat4(view);
-    // Plane point (X, 0, Z) with X = 4 s, Z = -4 t: clip = 4 s C_col0 - 4 t C_col2 + C_col3.
+    // Plane point (X, 0, Z) with X = k s, Z = -k t (k = world_per_repeat): clip = k s C_0 - k t C_2 + C_3
+    // (C_i: column i of projection x view).
     const auto clip_row = [&](int r) {
         return glm::dvec3(world_per_repeat * c[0][r], -world_per_repeat * c[2][r], c[3][r]);
     };
@@ -96,8 +97,10 @@ std::vector<Expected> expected_footprints(const glm::mat4& view, const glm::mat4
     const glm::dmat3 h = glm::inverse(m);
     const glm::vec3 eye = glm::vec3(glm::inverse(view)[3]);
     std::vector<Expected> out(std::size_t(v.width * v.height));
+    const glm::dmat4 inv = glm::inverse(c);
+    // Whether the ray through window point (x, y) meets the plane inside its edges, nearer than the far
+    // plane (100).
     const auto on_plane = [&](double x, double y) {
-        const glm::dmat4 inv = glm::inverse(c);
         const double nx = 2.0 * x / v.width - 1.0, ny = 2.0 * y / v.height - 1.0;
         const glm::dvec4 a = inv * glm::dvec4(nx, ny, -1.0, 1.0), b = inv * glm::dvec4(nx, ny, 1.0, 1.0);
         const Ray ray{glm::dvec3(a) / a.w, glm::normalize(glm::dvec3(b) / b.w - glm::dvec3(a) / a.w)};
@@ -108,7 +111,7 @@ std::vector<Expected> expected_footprints(const glm::mat4& view, const glm::mat4
     for (int y = 0; y < v.height; ++y)
         for (int x = 0; x < v.width; ++x) {
             Expected& e = out[std::size_t(y * v.width + x)];
-            // Away from the plane's edges: every pixel corner on the plane.
+            // Away from the plane's edges and the horizon: the whole pixel on the plane.
             e.plane = on_plane(x, y) && on_plane(x + 1, y) && on_plane(x, y + 1) && on_plane(x + 1, y + 1);
             if (!e.plane) continue;
             const glm::dvec3 a = h * glm::dvec3(x + 0.5, y + 0.5, 1.0);
@@ -181,7 +184,8 @@ int main(int argc, char** argv) {
             const auto at = [&](int x, int y) -> const Expected& { return expected[std::size_t(y * w + x)]; };
             const auto lum = [&](int panel, int x, int y) { return luminance(fig.read(panel, x, y)); };
 
-            // Magnification (lambda <= 0, near the eye): nearest returns texels, bilinear blends them at cell edges.
+            // Magnification (lambda <= 0, near the eye; here below -1/2, clear of the switch to minification):
+            // nearest returns texels, bilinear blends them at cell edges.
             int magnified = 0, nearest_not_texel = 0, bilinear_between = 0;
             const glm::vec4 lt = load_colour(light_texel), dt = load_colour(dark_texel);
             for (int y = 0; y < h; ++y)
@@ -201,7 +205,8 @@ int main(int argc, char** argv) {
 
             // Far away (lambda >= 4.25: a pixel spans more than 19 texels, two cells): without mipmaps the
             // sample point skips cells, so neighbouring rows are unrelated (aliasing); trilinear reads levels 4
-            // and up, where each texel averages 2 x 2 cells: the checker's mean, (L + D) / 2.
+            // and up, where each texel averages 2 x 2 cells: the checker's mean, (L + D) / 2 (each channel's
+            // L + D is even, so the chain's two-step rounding gives it exactly).
             const glm::dvec3 mean = 0.5 * (glm::dvec3(lt) + glm::dvec3(dt));
             int far = 0;
             double jump[3] = {0, 0, 0}, worst_mean = 0.0;
