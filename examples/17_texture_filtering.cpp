@@ -232,7 +232,7 @@ int main(int argc, char** argv) {
             for (const int p : {4, 5}) {
                 const bool aniso = p == 5;
                 int n = 0, skipped = 0;
-                double worst = 0.0, worst_residual = 0.0;
+                double worst[2] = {0.0, 0.0}, worst_residual = 0.0;  // fast path, reference
                 for (int y = 0; y < h; ++y)
                     for (int x = 0; x < w; ++x) {
                         const Expected& e = at(x, y);
@@ -242,20 +242,22 @@ int main(int argc, char** argv) {
                             ++skipped;
                             continue;
                         }
-                        double residual;
-                        const double shown = decode_level(fig.read(p, x, y), residual);
                         const double want = std::clamp(aniso ? e.lambda_aniso : e.lambda, 0.0, level_count - 1.0);
-                        worst = std::max(worst, std::abs(shown - want));
-                        worst_residual = std::max(worst_residual, residual);
+                        for (int k = 0; k < 2; ++k) {
+                            double residual;
+                            const double shown = decode_level((k == 0 ? fig : ref).read(p, x, y), residual);
+                            worst[k] = std::max(worst[k], std::abs(shown - want));
+                            worst_residual = std::max(worst_residual, residual);
+                        }
                         ++n;
                     }
                 ex.check(
-                    n > 20000 && worst < 0.02 && worst_residual < 1e-3,
+                    n > 20000 && std::max(worst[0], worst[1]) < 0.02 && worst_residual < 1e-3,
                     format("%s: at %d pixels the level shown, read back from the blend of the two level colours, is "
-                           "%s from the closed-form footprint in double within %.4f of a level (%d pixels at an "
-                           "integer Pmax / Pmin left out)",
-                           aniso ? "anisotropic" : "trilinear", n, aniso ? "log2(Pmax / N)" : "log2(rho)", worst,
-                           skipped));
+                           "%s from the closed-form footprint in double within %.4f of a level (reference path "
+                           "%.4f; %d pixels at an integer Pmax / Pmin left out)",
+                           aniso ? "anisotropic" : "trilinear", n, aniso ? "log2(Pmax / N)" : "log2(rho)", worst[0],
+                           worst[1], skipped));
             }
 
             // Grazing angles (Pmax / Pmin >= 8, trilinear at lambda >= 4, all blur): anisotropic filtering
