@@ -21,10 +21,10 @@ struct ShadowUniforms {
     const scanrast::Texture* shadow_map = nullptr;
     scanrast::Sampler sampler;
     int map_size = 1;
-    float near = 1.0f, far = 10.0f;  // the light's projection
-    float texel_angle = 0.0f;        // a map texel's width per unit of distance along the light's axis
-    int taps = 0;                    // 0: no shadow; n: n x n comparisons
-    float bias = 0.0f;               // world units along the light's axis
+    float z_near = 1.0f, z_far = 10.0f;  // the light's projection
+    float texel_angle = 0.0f;            // a map texel's width per unit of distance along the light's axis
+    int taps = 0;                        // 0: no shadow; n: n x n comparisons
+    float bias = 0.0f;                   // world units along the light's axis
 };
 
 #define SCANRAST_PROGRAM Shadowed
@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
                 u.light_position = light;
                 u.ambient = ambient_fraction * colour, u.diffuse = colour;
                 u.shadow_map = &shadow_map, u.sampler = sampler, u.map_size = map_size;
-                u.near = light_near, u.far = light_far, u.texel_angle = texel_angle;
+                u.z_near = light_near, u.z_far = light_far, u.texel_angle = texel_angle;
                 u.taps = n, u.bias = 0.02f;
                 return u;
             };

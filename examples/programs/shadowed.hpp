@@ -64,8 +64,8 @@ struct Shadowed {
                                 t + F::set1((float(j) - half) * step), zero, zero, zero, zero, texel);
                     // Window depth back to the light's eye-space distance: d = 2 f n / (f + n - z_ndc (f - n)).
                     const F z_ndc = texel[0] * F::set1(2.0f) - one;
-                    const F stored =
-                        F::set1(2.0f * u.far * u.near) / (F::set1(u.far + u.near) - z_ndc * F::set1(u.far - u.near));
+                    const F stored = F::set1(2.0f * u.z_far * u.z_near) /
+                                     (F::set1(u.z_far + u.z_near) - z_ndc * F::set1(u.z_far - u.z_near));
                     lit = lit + select(w - bias <= stored, one, zero);
                 }
             visibility = lit * F::set1(1.0f / float(u.taps * u.taps));
