@@ -69,7 +69,7 @@ SCANRAST_LANE_INLINE I wrap_lanes(Wrap wrap, F c, const Axis& a, bool pow2) {
 // lane reads: `level` (one level for all of them where `uniform`, else a
 // level per lane, their sizes and places gathered from the texture's
 // tables). Bilinear where `linear`, else the nearest texel (the same four
-// taps, weights 1, 0). Texels are weighted as bytes and scaled by 1/255
+// taps, weights 1, 0). Texels are weighted as bytes and divided by 255
 // once.
 SCANRAST_LANE_INLINE void filter_levels(const Texture& tex, I level, bool uniform, const Sampler& sm, F s, F t,
                                         M linear, M m, F (&out)[4]) {
@@ -125,8 +125,14 @@ SCANRAST_LANE_INLINE void filter_levels(const Texture& tex, I level, bool unifor
             out[c] = k == 0 ? weight[0] * value : simd::fmadd(weight[k], value, out[c]);
         }
     }
+    // x / 255 as the division rounds it where x is a byte (nearest: a
+    // texel exactly as the reference reads it), one correction step after
+    // the product by 1/255 (as unorm8_to_float).
     SCANRAST_UNROLL
-    for (int c = 0; c < 4; ++c) out[c] = out[c] * unorm;
+    for (int c = 0; c < 4; ++c) {
+        const F r = out[c] * unorm;
+        out[c] = simd::fmadd(simd::fmadd(F::set1(-255.0f), r, out[c]), unorm, r);
+    }
 }
 
 }  // namespace texture_detail
