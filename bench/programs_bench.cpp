@@ -3,7 +3,10 @@
 // fill scene's 16 full-HD layers (depth LESS, every layer passing), to set
 // against the fill limit of bench/LIMITS.md (0.23 ns per pixel-layer), and
 // the same layers through the built-in lighting (its own rasterizer) and
-// through its Gouraud program with alpha blending (the blend scene).
+// through its Gouraud program with alpha blending (the blend scene); and
+// texture sampling rates: bilinear and trilinear samples per second on one
+// core, over a full-HD quad through the built-in (unlit) Gouraud program,
+// against the same program with no texture.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -54,5 +57,39 @@ void scene_fill(benchmark::State& state) {
     set_counters(state);
 }
 BENCHMARK(scene_fill)->Arg(0)->Arg(1)->ArgName("blend")->Unit(benchmark::kMillisecond);
+
+// A full-HD quad facing the viewer, textured at 1.5 texels per pixel each
+// way (lambda = log2 1.5: trilinear blends levels 0 and 1) from the
+// textured scene's 1024 x 1024 texture, unlit (colour = texel). Arg 0: no
+// texture (the program alone), 1: bilinear (GL_LINEAR), 2: trilinear
+// (GL_LINEAR_MIPMAP_LINEAR). items_per_second: samples (pixels) per second.
+void sample_rate(benchmark::State& state) {
+    const scanrast::Scene textured = scanrast::make_scene("textured");
+    const scanrast::Texture& tex = textured.textures[0];
+    const int w = 1920, h = 1080;
+    scanrast::Mesh m = scanrast::quad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
+    const float su = 1.5f * float(w) / float(tex.width()), sv = 1.5f * float(h) / float(tex.height());
+    m.texcoords = {{0, 0}, {su, 0}, {su, sv}, {0, sv}};
+    scanrast::Pipeline p;
+    p.lighting = false;
+    p.material.diffuse = glm::vec3(1.0f);
+    p.options.cull = scanrast::CullMode::none;
+    p.options.depth_test = false;
+    p.alpha_cutoff = 1e-6f;  // keeps the program's path without a texture too
+    if (state.range(0) > 0) {
+        p.texture = &tex;
+        p.sampler.mag_filter = scanrast::Filter::linear;
+        p.sampler.min_filter =
+            state.range(0) == 1 ? scanrast::Filter::linear : scanrast::Filter::linear_mipmap_linear;
+    }
+    scanrast::Framebuffer fb(w, h);
+    scanrast::Renderer r(1);
+    for (auto _ : state) {
+        r.draw(m, p);
+        benchmark::DoNotOptimize(r.flush(fb));
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * w * h);
+}
+BENCHMARK(sample_rate)->Arg(0)->Arg(1)->Arg(2)->ArgName("filter")->Unit(benchmark::kMillisecond);
 
 }  // namespace
