@@ -600,7 +600,8 @@ TEST_CASE("the built-in lighting's diffuse texture: GL_MODULATE, the alpha test,
         CHECK(d.max <= 1);
     }
 
-    // A texture needs texture coordinates: the same error on both paths.
+    // A texture needs texture coordinates, a finite cutoff and a valid
+    // sampler: the same errors on both paths.
     Mesh bare = quad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
     for (const Path path : {Path::reference, Path::fast}) {
         p.options.path = path;
@@ -608,5 +609,37 @@ TEST_CASE("the built-in lighting's diffuse texture: GL_MODULATE, the alpha test,
         CHECK_THROWS_WITH_AS(draw(fb, bare, p),
                              doctest::Contains("Pipeline::texture is set but the mesh has no texture coordinates"),
                              scanrast::error);
+        Pipeline bad = p;
+        bad.alpha_cutoff = std::nanf("");
+        CHECK_THROWS_WITH_AS(draw(fb, m, bad), doctest::Contains("alpha_cutoff"), scanrast::error);
+        bad = p;
+        bad.sampler.min_lod = 2.0f, bad.sampler.max_lod = 1.0f;
+        CHECK_THROWS_WITH_AS(draw(fb, m, bad), doctest::Contains("min_lod"), scanrast::error);
+    }
+
+    // NaN and huge texture coordinates at a vertex (so NaN or huge
+    // derivatives): both paths sample them as documented (texture.hpp), the
+    // same texels. (An infinite one interpolates to infinities or NaN, in
+    // float planes on one path and in double on the other: which of the two
+    // a pixel gets may differ.)
+    for (const glm::vec2 odd : {glm::vec2(std::nanf(""), 0.5f), glm::vec2(3e38f, 1e30f), glm::vec2(-2e7f, 5e6f)}) {
+        Mesh weird = lit;
+        weird.texcoords[2] = odd;
+        CAPTURE(odd.x);
+        for (const Wrap wrap : {Wrap::repeat, Wrap::clamp_to_edge, Wrap::mirrored_repeat, Wrap::clamp_to_border}) {
+            CAPTURE(wrap_name(wrap));
+            q.sampler.wrap_s = q.sampler.wrap_t = wrap;
+            q.options.shading = Shading::gouraud;
+            Framebuffer ref(40, 40), fast(40, 40);
+            ref.clear({0, 0, 0, 0});
+            fast.clear({0, 0, 0, 0});
+            q.options.path = Path::reference;
+            const Stats sr = draw(ref, weird, q);
+            q.options.path = Path::fast;
+            CHECK(draw(fast, weird, q) == sr);
+            const Diff d = compare(ref, fast);
+            CHECK(d.coverage == 0);
+            CHECK(d.max <= 1);
+        }
     }
 }
