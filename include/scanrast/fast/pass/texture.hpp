@@ -111,14 +111,14 @@ SCANRAST_LANE_INLINE void filter_levels(const Texture& tex, I level, bool unifor
     const int taps = linear.any() ? 4 : 1;  // nearest everywhere: the first tap, weight 1
     SCANRAST_UNROLL
     for (int k = 0; k < 4; ++k) {
-        if (k == taps) break;
+        if (k >= taps) continue;  // (not break: the loop stays one clang can unroll)
         M in = m;
         if (border) in = in & (is[k] >= zero) & ~(is[k] >= ax.size) & (js[k] >= zero) & ~(js[k] >= ay.size);
         const I index = offset + js[k] * ax.size + is[k];
         const I texel = I::gather(texels, simd::as_int(simd::select(in, simd::as_float(index), simd::as_float(zero))));
         SCANRAST_UNROLL
         for (int c = 0; c < 4; ++c) {
-            if (c == channels) break;
+            if (c >= channels) continue;
             const I byte = c == 0 ? texel : c == 1 ? texel.shr<8>() : c == 2 ? texel.shr<16>() : texel.shr<24>();
             F value = simd::to_float(byte & mask);
             if (border) value = simd::select(in, value, F::set1(255.0f * border_colour[c]));
