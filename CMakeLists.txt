@@ -26,9 +26,9 @@ if(SCANRAST_IS_TOP_LEVEL)
 else()
   set(_scanrast_dev_default OFF)
 endif()
-set(_scanrast_doc_TESTS    "Build and register the scanrast tests (needs doctest, OpenImageIO)")
+set(_scanrast_doc_TESTS    "Build and register the scanrast tests (needs doctest, OpenImageIO; the model tests tinyobjloader, TinyGLTF)")
 set(_scanrast_doc_EXAMPLES "Build the scanrast examples (needs OpenImageIO)")
-set(_scanrast_doc_TOOLS    "Build the scanrast command-line tool (needs CLI11, OpenImageIO)")
+set(_scanrast_doc_TOOLS    "Build the scanrast command-line tool (needs CLI11, OpenImageIO, tinyobjloader, TinyGLTF)")
 set(_scanrast_doc_BENCH    "Build the scanrast benchmarks (needs Google Benchmark)")
 foreach(_part IN ITEMS TESTS EXAMPLES TOOLS BENCH)
   # A value the parent project set as a normal variable stands, as with option().
@@ -105,6 +105,18 @@ if(TARGET scanrast::OpenImageIO)
   add_library(scanrast::io ALIAS scanrast_io)
   set_target_properties(scanrast_io PROPERTIES EXPORT_NAME io)
   target_link_libraries(scanrast_io INTERFACE scanrast::scanrast scanrast::OpenImageIO)
+  # <scanrast/io/model.hpp> needs tinyobjloader and TinyGLTF: Debian's
+  # packages (and both projects' own installs) ship them compiled, so the
+  # model loader links their libraries and scanrast stays header-only.
+  include("${PROJECT_SOURCE_DIR}/cmake/scanrastModelLibraries.cmake")
+  scanrast_find_model_libraries()
+  if(TARGET scanrast::model_libraries)
+    target_link_libraries(scanrast_io INTERFACE scanrast::model_libraries)
+    set(SCANRAST_IO_MODELS ON)
+  else()
+    set(SCANRAST_IO_MODELS OFF)
+    message(STATUS "scanrast: scanrast::io without <scanrast/io/model.hpp> (no tinyobjloader or TinyGLTF)")
+  endif()
 endif()
 
 # ---------------------------------------------------------------------------
@@ -113,7 +125,7 @@ endif()
 # ---------------------------------------------------------------------------
 set(_scanrast_needs_TESTS doctest OpenImageIO)
 set(_scanrast_needs_EXAMPLES OpenImageIO)
-set(_scanrast_needs_TOOLS CLI11 OpenImageIO)
+set(_scanrast_needs_TOOLS CLI11 OpenImageIO tinyobjloader TinyGLTF)
 set(_scanrast_needs_BENCH benchmark)
 set(_scanrast_skipped)
 foreach(_part IN ITEMS TESTS EXAMPLES TOOLS BENCH)
@@ -220,6 +232,7 @@ if(SCANRAST_INSTALL)
       DESTINATION "${SCANRAST_CMAKE_INSTALL_DIR}")
   endif()
   install(FILES "${PROJECT_SOURCE_DIR}/cmake/scanrastOpenImageIO.cmake"
+    "${PROJECT_SOURCE_DIR}/cmake/scanrastModelLibraries.cmake"
     DESTINATION "${SCANRAST_CMAKE_INSTALL_DIR}")
 
   configure_package_config_file(

@@ -14,6 +14,7 @@
 #include <type_traits>
 #include <vector>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include "../error.hpp"
@@ -58,6 +59,20 @@ template <class Colour> void write_image(const std::string& path, const BasicFra
     if (!out->close() || !ok) throw image_error("writing " + path + " failed: " + err);
 }
 
+// Writes the depth buffer, top row first, as one float channel to `path`
+// (EXR and TIFF keep the floats; 8- and 16-bit formats get OIIO's
+// conversion of [0, 1], so depth 1, the cleared value, is white).
+template <class Colour> void write_depth_image(const std::string& path, const BasicFramebuffer<Colour>& fb) {
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out) throw image_error("cannot write an image to " + path + ": " + OIIO::geterror());
+    OIIO::ImageSpec spec(fb.width(), fb.height(), 1, OIIO::TypeDesc::FLOAT);
+    spec.channelnames = {"Z"};
+    if (!out->open(path, spec)) throw image_error("cannot open " + path + ": " + out->geterror());
+    const bool ok = out->write_image(OIIO::TypeDesc::FLOAT, fb.depth_values().data());
+    const std::string err = ok ? std::string() : out->geterror();
+    if (!out->close() || !ok) throw image_error("writing " + path + " failed: " + err);
+}
+
 namespace detail {
 // Any image OIIO reads as RGBA8 texels, rows top first (as files store
 // them): 1 channel is grey, 2 grey and alpha, 3 RGB (alpha 255), 4 or more
@@ -67,10 +82,12 @@ struct Rgba8Image {
     int width = 0, height = 0;
     std::vector<Rgba8> texels;
 };
-inline Rgba8Image read_rgba8_image(const std::string& path) {
+// With `proxy`, the bytes come from it and `path` only names them (its
+// extension picks the format) for OIIO and the messages.
+inline Rgba8Image read_rgba8_image(const std::string& path, OIIO::Filesystem::IOProxy* proxy = nullptr) {
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(path, &config);
+    auto in = OIIO::ImageInput::open(path, &config, proxy);
     if (!in) throw image_error("cannot read " + path + ": " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
     const int w = spec.width, h = spec.height, nc = spec.nchannels;
@@ -107,14 +124,20 @@ inline Framebuffer read_image_rgba8(const std::string& path) {
 // v = 0 is the image's bottom edge and v = 1 its top (texel centres of file
 // row r, of H, at v = (H - r - 0.5) / H), as the llvmpipe reference
 // program's raw mode documents. Throws image_error for a file it cannot read.
-inline Texture read_texture(const std::string& path, TextureOptions options = {}) {
-    const detail::Rgba8Image image = detail::read_rgba8_image(path);
+namespace detail {
+// An image's texels (rows top first) as a texture with the file's bottom row at t = 0.
+inline Texture texture_from_file_rows(const Rgba8Image& image, TextureOptions options) {
     std::vector<Rgba8> rows(image.texels.size());
     const auto w = std::size_t(image.width);
     for (std::size_t t = 0; t < std::size_t(image.height); ++t)
         std::copy_n(image.texels.begin() + std::ptrdiff_t((std::size_t(image.height) - 1 - t) * w), w,
                     rows.begin() + std::ptrdiff_t(t * w));
     return Texture(image.width, image.height, rows, options);
+}
+}  // namespace detail
+
+inline Texture read_texture(const std::string& path, TextureOptions options = {}) {
+    return detail::texture_from_file_rows(detail::read_rgba8_image(path), options);
 }
 
 }  // namespace scanrast
