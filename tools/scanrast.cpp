@@ -5,10 +5,15 @@
 //                [--depth-test on|off] [--depth-write on|off] [--clear R,G,B,A] [--path reference|fast] [--threads N]
 //   scanrast bench [--scene NAME]... [--frames N] [--threads N] [--path reference|fast] [--lighting phong|opengl]
 //                  [--shading flat|gouraud|phong]
+//   scanrast bench --model FILE [--size WxH] [--frames N] [--threads N] [--path ...] [--lighting ...] [--shading ...]
+//   scanrast render MODEL --out FILE [--size WxH] [--shading flat|gouraud|phong] [--lighting phong|opengl]
+//                   [--eye X,Y,Z] [--at X,Y,Z] [--fov DEG] [--threads N] [--path reference|fast] [--depth FILE]
 // Bad arguments or files: one line on stderr naming the problem, exit code 2.
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -19,6 +24,7 @@
 #include <CLI/CLI.hpp>
 
 #include <scanrast/io/image.hpp>
+#include <scanrast/io/model.hpp>
 #include <scanrast/io/raw.hpp>
 #include <scanrast/scanrast.hpp>
 
@@ -123,10 +129,95 @@ glm::vec4 parse_clear(const std::string& s) {
     return c;
 }
 
+// "X,Y,Z": three finite numbers.
+glm::vec3 parse_vec3(const std::string& option, const std::string& s) {
+    glm::vec3 v(0.0f);
+    std::size_t start = 0;
+    int n = 0;
+    bool ok = true;
+    for (; ok; ++n) {
+        const std::size_t comma = s.find(',', start);
+        const std::string part = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        char* end = nullptr;
+        const double x = std::strtod(part.c_str(), &end);
+        ok = n < 3 && !part.empty() && *end == '\0' && std::isfinite(x) && std::abs(x) < 1e30;
+        if (ok) v[n] = float(x);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    if (!ok || n != 2) throw scanrast::error(option + " '" + s + "' is not X,Y,Z (three finite numbers)");
+    return v;
+}
+
+// How `scanrast render` and `bench --model` look at a model. Unless given,
+// the camera looks at the centre of the model's bounding sphere from the
+// direction (0.5, 0.35, 1) (front, right, above, for a y-up model), far
+// enough for the sphere to fill the smaller field of view with a 5% margin;
+// near and far planes enclose the sphere. Lit by a rig fixed to the camera,
+// two white directional lights: a key light (0.8) from the upper left behind
+// the camera, a fill light (0.35) from the lower right; global ambient 0.2.
+struct ModelCamera {
+    std::optional<glm::vec3> eye, at;
+    float fov_degrees = 45.0f;
+};
+
+scanrast::Pipeline model_view(const scanrast::Model& model, int width, int height, const ModelCamera& camera,
+                              scanrast::LightingModel lighting, const scanrast::Options& options) {
+    const scanrast::BoundingSphere sphere = scanrast::bounding_sphere(model);
+    const float r = sphere.radius > 0.0f ? sphere.radius : 1.0f;
+    const float aspect = float(width) / float(height);
+    const float fovy = glm::radians(camera.fov_degrees);
+    const float fov_smaller = aspect >= 1.0f ? fovy : 2.0f * std::atan(std::tan(0.5f * fovy) * aspect);
+    const glm::vec3 at = camera.at.value_or(sphere.centre);
+    const glm::vec3 eye = camera.eye.value_or(at + glm::normalize(glm::vec3(0.5f, 0.35f, 1.0f)) * 1.05f * r /
+                                                       std::sin(0.5f * fov_smaller));
+    if (glm::distance(eye, at) == 0.0f) throw scanrast::error("--eye and --at are the same point");
+    const glm::vec3 back = glm::normalize(eye - at);
+    const glm::vec3 up = std::abs(back.y) > 0.999f ? glm::vec3(0.0f, 0.0f, -1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
+    const glm::vec3 right = glm::normalize(glm::cross(up, back)), true_up = glm::cross(back, right);
+    const float dist = glm::distance(eye, sphere.centre);
+    const float far_plane = dist + 1.01f * r;
+    const float near_plane = std::max({dist - 1.01f * r, far_plane * 1e-4f});
+    scanrast::Pipeline p;
+    p.view = glm::lookAt(eye, at, up);
+    p.projection = glm::perspective(fovy, aspect, near_plane, far_plane);
+    p.lights = {scanrast::directional_light(glm::normalize(-0.5f * right + 0.8f * true_up + back), glm::vec3(0.8f)),
+                scanrast::directional_light(glm::normalize(0.7f * right - 0.2f * true_up + 0.6f * back),
+                                            glm::vec3(0.35f))};
+    p.lighting_model = lighting;
+    p.options = options;
+    return p;
+}
+
+constexpr glm::vec4 model_background{0.2f, 0.2f, 0.22f, 1.0f};
+
+scanrast::Stats render_model(const scanrast::Model& model, scanrast::Framebuffer& fb, const scanrast::Pipeline& p) {
+    fb.clear(model_background, 1.0f);
+    return scanrast::draw(fb, model, p);
+}
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// 3 warm-up frames, then `frames` timed ones; the reference program's line.
+template <class Frame>
+void time_frames(const std::string& name, int width, int height, std::size_t tris, int frames, int threads,
+                 const Frame& frame) {
+    for (int f = 0; f < 3; ++f) frame();
+    std::vector<double> ms;
+    for (int f = 0; f < frames; ++f) {
+        const auto t0 = std::chrono::steady_clock::now();
+        frame();
+        const auto t1 = std::chrono::steady_clock::now();
+        ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    }
+    const double med = median(ms), mn = *std::min_element(ms.begin(), ms.end());
+    std::printf("scene=%s w=%d h=%d tris=%zu median_ms=%.3f min_ms=%.3f mtris_per_s=%.6g threads=%d\n", name.c_str(),
+                width, height, tris, med, mn, double(tris) / (med * 1e-3) / 1e6, threads);
+    std::fflush(stdout);
 }
 
 // The benchmark scenes as the llvmpipe reference program times them: 3
@@ -155,21 +246,25 @@ void run_bench(const std::vector<std::string>& names, int frames, int threads, s
             else
                 scanrast::render(s, fb, model, options);
         };
-        for (int f = 0; f < 3; ++f) frame();
-        std::vector<double> ms;
-        for (int f = 0; f < frames; ++f) {
-            const auto t0 = std::chrono::steady_clock::now();
-            frame();
-            const auto t1 = std::chrono::steady_clock::now();
-            ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-        }
-        const double med = median(ms), mn = *std::min_element(ms.begin(), ms.end());
-        const std::size_t tris = s.triangle_count();
-        std::printf("scene=%s w=%d h=%d tris=%zu median_ms=%.3f min_ms=%.3f mtris_per_s=%.6g threads=%d\n",
-                    name.c_str(), s.width, s.height, tris, med, mn, double(tris) / (med * 1e-3) / 1e6,
-                    renderer.threads());
-        std::fflush(stdout);
+        time_frames(name, s.width, s.height, s.triangle_count(), frames, renderer.threads(), frame);
     }
+}
+
+// `bench --model`: the same line, scene= the file's base name, the frame as
+// `scanrast render` draws it.
+void run_bench_model(const std::string& file, Size size, int frames, int threads, scanrast::Path path,
+                     scanrast::LightingModel lighting, scanrast::Shading shading) {
+    const scanrast::Model model = scanrast::load_model(file);
+    scanrast::Options options;
+    options.path = path;
+    options.shading = shading;
+    options.threads = scanrast::fast::thread_count(threads);
+    const scanrast::Pipeline p = model_view(model, size.width, size.height, {}, lighting, options);
+    scanrast::Framebuffer fb(size.width, size.height);
+    std::fprintf(stderr, "scanrast bench: model %s, %zu draws, shading=%s\n", file.c_str(), model.draws.size(),
+                 choice_name(shadings, shading));
+    time_frames(std::filesystem::path(file).stem().string(), size.width, size.height, model.triangle_count(), frames,
+                options.threads, [&] { render_model(model, fb, p); });
 }
 
 void print_stats(const std::string& what, int w, int h, const scanrast::Stats& s) {
@@ -222,8 +317,9 @@ int main(int argc, char** argv) {
     raw->add_option("--threads", threads, "fast path threads, 0 = every hardware thread (default 1)");
 
     const std::string first = argc >= 2 ? argv[1] : "";
-    if (!first.empty() && first[0] != '-' && first != "scene" && first != "raw" && first != "bench") {
-        std::fprintf(stderr, "scanrast: unknown command '%s' (scene, raw, bench)\n", argv[1]);
+    if (!first.empty() && first[0] != '-' && first != "scene" && first != "raw" && first != "bench" &&
+        first != "render") {
+        std::fprintf(stderr, "scanrast: unknown command '%s' (scene, raw, bench, render)\n", argv[1]);
         return exit_bad_input;
     }
     std::vector<std::string> bench_scenes;
@@ -236,6 +332,24 @@ int main(int argc, char** argv) {
     bench->add_option("--lighting", lighting, "phong | opengl (default opengl)");
     std::string shading = "gouraud";
     bench->add_option("--shading", shading, "flat | gouraud | phong (per pixel; default gouraud)");
+    std::string bench_model;
+    bench->add_option("--model", bench_model, "time a model file (.obj, .gltf, .glb) as `render` draws it");
+    bench->add_option("--size", size, "with --model: framebuffer size WxH (default 800x600)");
+
+    std::string model_file, render_out, render_depth, eye, at;
+    float fov = 45.0f;
+    CLI::App* render = app.add_subcommand("render", "render a model file (.obj, .gltf, .glb)");
+    render->add_option("MODEL", model_file, "the model file")->required();
+    render->add_option("--out", render_out, "output image; the format follows the extension")->required();
+    render->add_option("--size", size, "framebuffer size WxH (default 800x600)");
+    render->add_option("--shading", shading, "flat | gouraud | phong (per pixel; default gouraud)");
+    render->add_option("--lighting", lighting, "phong | opengl (default opengl)");
+    render->add_option("--eye", eye, "camera position X,Y,Z (default: framing the model's bounding sphere)");
+    render->add_option("--at", at, "point looked at X,Y,Z (default: the bounding sphere's centre)");
+    render->add_option("--fov", fov, "vertical field of view in degrees, in (0, 180) (default 45)");
+    render->add_option("--threads", threads, "fast path threads, 0 = every hardware thread (default 1)");
+    render->add_option("--path", path, "reference | fast (default fast)");
+    render->add_option("--depth", render_depth, "also write the depth as a float image (EXR, TIFF keep floats)");
 
     try {
         app.parse(argc, argv);
@@ -294,9 +408,39 @@ int main(int argc, char** argv) {
             scanrast::write_image(raw_out, fb);
             if (!raw_depth.empty()) scanrast::write_depth_f32(raw_depth, fb);
             print_stats(raw_out, fb.width(), fb.height(), stats);
+        } else if (*render) {
+            const scanrast::LightingModel model = parse_choice("--lighting", lightings, lighting);
+            scanrast::Options options;
+            options.shading = parse_choice("--shading", shadings, shading);
+            options.path = parse_choice("--path", paths, path);
+            if (threads < 0) throw scanrast::error("--threads must be >= 0");
+            options.threads = threads;
+            if (!(fov > 0.0f && fov < 180.0f)) throw scanrast::error("--fov must be in (0, 180) degrees");
+            ModelCamera camera;
+            camera.fov_degrees = fov;
+            if (!eye.empty()) camera.eye = parse_vec3("--eye", eye);
+            if (!at.empty()) camera.at = parse_vec3("--at", at);
+            const Size fb_size = size.empty() ? Size{800, 600} : parse_size(size);
+            const scanrast::Model m = scanrast::load_model(model_file);
+            for (const std::string& w : m.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+            scanrast::Framebuffer fb(fb_size.width, fb_size.height);
+            const scanrast::Stats stats =
+                render_model(m, fb, model_view(m, fb_size.width, fb_size.height, camera, model, options));
+            scanrast::write_image(render_out, fb);
+            if (!render_depth.empty()) scanrast::write_depth_image(render_depth, fb);
+            print_stats(render_out, fb.width(), fb.height(), stats);
         } else if (*bench) {
             if (frames < 1) throw scanrast::error("--frames must be >= 1");
             if (threads < 0) throw scanrast::error("--threads must be >= 0");
+            if (!bench_model.empty()) {
+                if (!bench_scenes.empty()) throw scanrast::error("bench takes --scene or --model, not both");
+                const Size fb_size = size.empty() ? Size{800, 600} : parse_size(size);
+                run_bench_model(bench_model, fb_size, frames, threads, parse_choice("--path", paths, path),
+                                parse_choice("--lighting", lightings, lighting),
+                                parse_choice("--shading", shadings, shading));
+                return 0;
+            }
+            if (!size.empty()) throw scanrast::error("bench --size needs --model (the scenes have their sizes)");
             std::vector<std::string> names = bench_scenes;
             if (names.empty()) names.assign(scanrast::scene_names.begin(), scanrast::scene_names.end());
             for (const std::string& n : names) scanrast::make_scene(n);  // unknown names fail before any timing

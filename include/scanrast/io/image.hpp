@@ -87,7 +87,11 @@ struct Rgba8Image {
 inline Rgba8Image read_rgba8_image(const std::string& path, OIIO::Filesystem::IOProxy* proxy = nullptr) {
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(path, &config, proxy);
+    // OIIO 2.4 takes a proxy through the configuration (its `ioproxy` argument
+    // alone still opens the file by name).
+    void* proxy_pointer = proxy;
+    if (proxy) config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy_pointer);
+    auto in = OIIO::ImageInput::open(path, &config);
     if (!in) throw image_error("cannot read " + path + ": " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
     const int w = spec.width, h = spec.height, nc = spec.nchannels;

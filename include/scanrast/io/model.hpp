@@ -904,6 +904,10 @@ inline Model build_gltf(const std::string& file, const tinygltf::Model& g, const
                     read.fail(what + " index " + std::to_string(idx[i]) + " at position " + std::to_string(i) +
                               " is out of range (" + std::to_string(n) + " vertices)");
             if (mode == TINYGLTF_MODE_TRIANGLES) {
+                if (idx.size() % 3 != 0)
+                    model.warnings.push_back(file + ": " + what + " has " + std::to_string(idx.size()) +
+                                             " vertices in its triangle list, not a multiple of 3: the last " +
+                                             std::to_string(idx.size() % 3) + " not drawn");
                 idx.resize(idx.size() / 3 * 3);
                 m.indices = std::move(idx);
             } else {
@@ -1080,13 +1084,11 @@ inline Pipeline model_pipeline(const Model& model, const ModelDraw& d, const Pip
     p.material = mm.material;
     if (mm.double_sided) p.options.cull = CullMode::none;
     if (mm.alpha_mode == AlphaMode::blend) p.options.blend = BlendMode::alpha;
-    if constexpr (requires { p.texture; p.sampler; p.alpha_cutoff; }) {  // TEXTURE_BRIDGE
-        if (mm.texture >= 0 && !mesh.mesh.texcoords.empty()) {
-            p.texture = &model.textures[std::size_t(mm.texture)].texture;
-            p.sampler = mm.sampler;
-        }
-        if (mm.alpha_mode == AlphaMode::mask) p.alpha_cutoff = mm.alpha_cutoff;
+    if (mm.texture >= 0 && !mesh.mesh.texcoords.empty()) {
+        p.texture = &model.textures[std::size_t(mm.texture)].texture;
+        p.sampler = mm.sampler;
     }
+    if (mm.alpha_mode == AlphaMode::mask) p.alpha_cutoff = mm.alpha_cutoff;
     return p;
 }
 
