@@ -13,6 +13,13 @@ file(GLOB SCANRAST_TEST_SOURCES CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/fast/*_test.cpp")
 list(SORT SCANRAST_TEST_SOURCES)
+# model_test needs the model loader (tinyobjloader, TinyGLTF), nlohmann-json
+# (it reads the glTF files' JSON itself) and Debian's assimp-testmodels.
+find_package(nlohmann_json CONFIG QUIET)
+if(NOT TARGET scanrast::model_libraries OR NOT TARGET nlohmann_json::nlohmann_json)
+  list(FILTER SCANRAST_TEST_SOURCES EXCLUDE REGEX "/model_test\\.cpp$")
+  message(STATUS "scanrast: not building model_test (needs tinyobjloader, TinyGLTF and nlohmann_json)")
+endif()
 
 foreach(source IN LISTS SCANRAST_TEST_SOURCES)
   get_filename_component(name "${source}" NAME_WLE)
@@ -41,6 +48,9 @@ foreach(source IN LISTS SCANRAST_TEST_SOURCES)
     WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
   set_tests_properties(${name} PROPERTIES LABELS "unit")
 endforeach()
+if(TARGET model_test)
+  target_link_libraries(model_test PRIVATE nlohmann_json::nlohmann_json)
+endif()
 # Every pass compiles here, those this machine cannot run included.
 set_target_properties(fast_dispatch_test PROPERTIES SCANRAST_EVERY_PASS ON)
 
