@@ -435,3 +435,75 @@ TEST_CASE("bench --shading flat|gouraud|phong: the reference program's line on s
     }
     check_bad("bench --scene sphere --frames 1 --shading toon", "--shading must be flat, gouraud or phong, not 'toon'");
 }
+
+TEST_CASE("render: a model file to an image of the given size, and its depth; bad arguments exit 2 with one line") {
+    const std::string box = "/usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb";
+    if (!fs::exists(box)) {
+        MESSAGE("assimp-testmodels is not installed: skipped");
+        return;
+    }
+    const fs::path out = work_dir / "box.png", depth = work_dir / "box-depth.exr";
+    REQUIRE(run("render \"" + box + "\" --out \"" + out.string() + "\" --size 96x64 --depth \"" + depth.string() +
+                "\" --shading phong --lighting phong --threads 2")
+                .exit_code == 0);
+    const scanrast::Framebuffer got = scanrast::read_image_rgba8(out.string());
+    CHECK(got.width() == 96);
+    CHECK(got.height() == 64);
+    // The box fills the middle: its pixel differs from the background in the corner.
+    CHECK(got.colour(48, 32) != got.colour(0, 0));
+    const scanrast::Framebuffer d = scanrast::read_image_rgba8(depth.string());
+    CHECK(d.width() == 96);
+    CHECK(d.colour(0, 0).r == 255);   // cleared depth 1
+    CHECK(d.colour(48, 32).r < 255);  // the box is nearer
+    // The same camera given by hand (the default's direction, far away) draws the box smaller.
+    const fs::path far = work_dir / "box-far.png";
+    REQUIRE(run("render \"" + box + "\" --out \"" + far.string() + "\" --size 96x64 --eye 5,3.5,10 --at 0,0,0 --fov 30 "
+                "--path reference").exit_code == 0);
+    const scanrast::Framebuffer small = scanrast::read_image_rgba8(far.string());
+    const auto covered = [](const scanrast::Framebuffer& fb) {
+        int n = 0;
+        for (const scanrast::Rgba8 p : fb.colour_pixels()) n += p != fb.colour_pixels()[0];
+        return n;
+    };
+    CHECK(covered(small) > 0);
+    CHECK(covered(small) < covered(got));
+
+    const std::string o = " --out \"" + (work_dir / "x.png").string() + "\"";
+    check_bad("render \"" + box + "\"", "--out");
+    check_bad("render /no/such/model.obj" + o, "/no/such/model.obj: no such file");
+    check_bad("render /usr/share/assimp/models/glTF2/RecursiveNodes/RecursiveNodes.gltf" + o, "its own ancestor");
+    check_bad("render /usr/share/assimp/models/invalid/empty.obj" + o, "empty.obj: is empty");
+    check_bad("render \"" + box + "\"" + o + " --size 0x3", "--size");
+    check_bad("render \"" + box + "\"" + o + " --eye 1,2", "--eye '1,2' is not X,Y,Z");
+    check_bad("render \"" + box + "\"" + o + " --at 1,2,nan", "--at '1,2,nan' is not X,Y,Z");
+    check_bad("render \"" + box + "\"" + o + " --fov 180", "--fov must be in (0, 180)");
+    check_bad("render \"" + box + "\"" + o + " --eye 1,1,1 --at 1,1,1", "--eye and --at are the same point");
+    check_bad("render \"" + box + "\"" + o + " --shading toon", "--shading must be flat, gouraud or phong");
+    check_bad("render \"" + box + "\"" + o + " --path slow", "--path must be reference or fast");
+    check_bad("render \"" + box + "\"" + o + " --threads -1", "--threads must be >= 0");
+    check_bad("render \"" + box + "\" --out \"" + (work_dir / "x.unknownformat").string() + "\"", "x.unknownformat");
+}
+
+TEST_CASE("bench --model: the scenes' line, scene= the file's base name, the model's triangles") {
+    const std::string box = "/usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf";
+    if (!fs::exists(box)) {
+        MESSAGE("assimp-testmodels is not installed: skipped");
+        return;
+    }
+    fs::create_directories(work_dir);
+    const fs::path out_file = work_dir / "bench_model.txt";
+    const std::string cmd = std::string("\"") + SCANRAST_TOOL + "\" bench --model \"" + box +
+                            "\" --size 64x48 --frames 2 --threads 1 >\"" + out_file.string() + "\" 2>/dev/null";
+    const int status = std::system(cmd.c_str());
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 0);
+    std::stringstream out;
+    out << std::ifstream(out_file).rdbuf();
+    CHECK(line_count(out.str()) == 1);
+    // 12 triangles: the box's 36 indices (its .gltf's accessor 0).
+    CHECK(out.str().rfind("scene=BoxTextured w=64 h=48 tris=12 median_ms=", 0) == 0);
+    CHECK(out.str().find(" threads=1\n") != std::string::npos);
+    check_bad("bench --model /no/such.glb --frames 1", "/no/such.glb: no such file");
+    check_bad("bench --model \"" + box + "\" --scene sphere", "--scene or --model, not both");
+    check_bad("bench --scene sphere --size 64x48", "bench --size needs --model");
+}
