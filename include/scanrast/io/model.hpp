@@ -279,6 +279,12 @@ inline glm::vec3 safe_normalize(glm::vec3 v) {
     return l > 0.0f && std::isfinite(l) ? v / l : glm::vec3(0.0f, 0.0f, 1.0f);
 }
 
+// A vertex colour clamped to [0, 1] (NaN as 1), as colours are drawn.
+inline glm::vec3 unit_colour(glm::vec3 c) {
+    for (int i = 0; i < 3; ++i) c[i] = std::isnan(c[i]) ? 1.0f : std::clamp(c[i], 0.0f, 1.0f);
+    return c;
+}
+
 // Flat normals: every triangle its own three vertices (the mesh de-indexed).
 inline void make_flat_normals(Mesh& m) {
     Mesh out;
@@ -327,7 +333,11 @@ inline int add_texture_file(Model& model, TextureCache& cache, const std::filesy
 
 inline Material mtl_material(const tinyobj::material_t& m) {
     Material out;
-    const auto rgb = [](const tinyobj::real_t* v) { return glm::vec3(float(v[0]), float(v[1]), float(v[2])); };
+    const auto rgb = [](const tinyobj::real_t* v) {  // a non-finite component as 0
+        glm::vec3 c{float(v[0]), float(v[1]), float(v[2])};
+        for (int i = 0; i < 3; ++i) c[i] = std::isfinite(c[i]) ? c[i] : 0.0f;
+        return c;
+    };
     out.ambient = rgb(m.ambient);
     out.diffuse = rgb(m.diffuse);
     out.specular = rgb(m.specular);
@@ -486,8 +496,8 @@ inline Model build_obj(const std::string& file, const std::filesystem::path& dir
                     }
                     if (has_colours) {
                         const std::size_t k = std::size_t(c.v) * 3;
-                        m.colours.emplace_back(float(attrib.colors[k]), float(attrib.colors[k + 1]),
-                                               float(attrib.colors[k + 2]));
+                        m.colours.push_back(unit_colour(
+                            {float(attrib.colors[k]), float(attrib.colors[k + 1]), float(attrib.colors[k + 2])}));
                     }
                 }
                 m.indices.push_back(it->second);
@@ -598,9 +608,11 @@ struct GltfReader {
         const int cs = tinygltf::GetComponentSizeInBytes(std::uint32_t(a.componentType));
         if (cs <= 0) fail(where + " has an unknown component type " + std::to_string(a.componentType));
         const std::size_t count = a.count;
-        if (count > (std::size_t(1) << 31)) fail(where + " has too many elements (" + std::to_string(count) + ")");
-        std::vector<float> out(count * std::size_t(nc), 0.0f);
-        if (a.bufferView < 0) return out;  // no buffer view: zeros (glTF 2.0, 3.6.2.1)
+        if (a.bufferView < 0) {  // no buffer view: zeros (glTF 2.0, 3.6.2.1), up to a sane count
+            if (count > (std::size_t(1) << 24))
+                fail(where + " has " + std::to_string(count) + " elements and no buffer view");
+            return std::vector<float>(count * std::size_t(nc), 0.0f);
+        }
         if (std::size_t(a.bufferView) >= g.bufferViews.size())
             fail(where + " uses buffer view " + std::to_string(a.bufferView) + ", which does not exist");
         const tinygltf::BufferView& v = g.bufferViews[std::size_t(a.bufferView)];
@@ -617,6 +629,8 @@ struct GltfReader {
                           (count - 1) * stride + element > v.byteLength - a.byteOffset))
             fail(where + ": " + std::to_string(count) + " elements do not fit in its buffer view (" +
                  std::to_string(v.byteLength) + " bytes)");
+        // Allocated only now that the elements are known to be in the buffer.
+        std::vector<float> out(count * std::size_t(nc), 0.0f);
         const unsigned char* base = data.data() + v.byteOffset + a.byteOffset;
         for (std::size_t i = 0; i < count; ++i) {
             const unsigned char* e = base + i * stride;
@@ -890,7 +904,7 @@ inline Model build_gltf(const std::string& file, const tinygltf::Model& g, const
                                         : 3;
             const std::vector<float> colours = optional_attribute("COLOR_0", colour_size);
             for (std::size_t i = 0; i < colours.size(); i += std::size_t(colour_size))
-                m.colours.emplace_back(colours[i], colours[i + 1], colours[i + 2]);
+                m.colours.push_back(unit_colour({colours[i], colours[i + 1], colours[i + 2]}));
 
             std::vector<std::uint32_t> idx;
             if (p.indices >= 0) {
