@@ -1,5 +1,5 @@
 // A consumer of scanrast::io, built with the consumer's default flags: draws
-// a sphere, writes it as a PNG and reads it back. Exits 0 when the file holds
+// a sphere, writes it as a PNG and reads it back, loads an OBJ triangle. Exits 0 when the file holds
 // the framebuffer's pixels and the fast path ran the widest SIMD variant the
 // CPU has (no -m flags needed for it), for the built-in lighting and for the
 // consumer's own program (tint_program.hpp), which must cover the pixels the
@@ -9,6 +9,7 @@
 #include <string>
 
 #include <scanrast/io/image.hpp>
+#include <scanrast/io/model.hpp>
 #include <scanrast/scanrast.hpp>
 
 struct TintUniforms {
@@ -48,6 +49,19 @@ int main(int argc, char** argv) {
     if (lit == 0) {
         std::fprintf(stderr, "the sphere covered no pixel\n");
         return 1;
+    }
+    // The model loader: scanrast::io links tinyobjloader and tinygltf's libraries for the consumer.
+    const scanrast::Model obj = scanrast::load_obj_from_string("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    if (obj.triangle_count() != 1) {
+        std::fprintf(stderr, "the OBJ triangle loaded as %zu triangles\n", obj.triangle_count());
+        return 1;
+    }
+    try {
+        const unsigned char not_glb[] = {'n', 'o', 't', ' ', 'g', 'l', 'T', 'F'};
+        (void)scanrast::load_glb_from_memory(not_glb);
+        std::fprintf(stderr, "8 bytes of text loaded as GLB\n");
+        return 1;
+    } catch (const scanrast::error&) {
     }
     // The program on both paths: the same pixels covered, colours within 1/255.
     const TintUniforms tint{p.projection * p.view, 5.0f};
