@@ -544,3 +544,141 @@ TEST_CASE("GLB from memory: the same model as from the file; external URIs are n
     CHECK_THROWS_WITH_AS(scanrast::load_glb_from_memory({}, "none.glb"), doctest::Contains("none.glb: is empty"),
                          scanrast::error);
 }
+
+namespace {
+// A GLB of `json_text` and the binary chunk `bin` (glTF 2.0, 4.4: each chunk padded to 4 bytes).
+std::vector<unsigned char> make_glb(std::string json_text, std::string bin) {
+    while (json_text.size() % 4) json_text += ' ';
+    while (bin.size() % 4) bin += '\0';
+    std::string out = "glTF";
+    const auto u32 = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
+    u32(2);
+    u32(std::uint32_t(12 + 8 + json_text.size() + 8 + bin.size()));
+    u32(std::uint32_t(json_text.size()));
+    u32(0x4E4F534A);  // JSON
+    out += json_text;
+    u32(std::uint32_t(bin.size()));
+    u32(0x004E4942);  // BIN
+    out += bin;
+    return {out.begin(), out.end()};
+}
+template <class T> std::string bytes_of(std::initializer_list<T> values) {
+    std::string s;
+    for (const T v : values) s.append(reinterpret_cast<const char*>(&v), sizeof v);
+    return s;
+}
+}  // namespace
+
+TEST_CASE("glTF by hand: T R S nodes, strips, colours, texcoords, generated normals, the material mapping") {
+    // Buffer: 3 positions (36 bytes), 3 texcoords (24), 3 ushort indices (6 + 2 padding), 3 RGBA8 colours (12).
+    const std::string bin = bytes_of<float>({0, 0, 0, 1, 0, 0, 0, 1, 0}) + bytes_of<float>({0, 0, 1, 0, 0, 1}) +
+                            bytes_of<std::uint16_t>({0, 1, 2, 0}) +
+                            bytes_of<std::uint8_t>({255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255});
+    const json j = json::parse(R"({
+      "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+      "nodes": [{"translation": [1, 0, 0], "rotation": [0, 0, 0.7071068, 0.7071068], "scale": [2, 2, 2],
+                 "children": [1], "mesh": 0},
+                {"matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, -1, 1], "mesh": 1}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1, "COLOR_0": 3}, "indices": 2,
+                                  "material": 0}]},
+                 {"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 4}, "mode": 5, "material": 1},
+                                 {"attributes": {"POSITION": 0}, "mode": 1}]}],
+      "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.2, 0.6], "metallicFactor": 0.5,
+                                              "roughnessFactor": 0.3},
+                     "alphaMode": "MASK", "alphaCutoff": 0.4, "doubleSided": true},
+                    {"alphaMode": "BLEND", "emissiveFactor": [0.1, 0, 0]}],
+      "buffers": [{"byteLength": 80}],
+      "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 24},
+                      {"buffer": 0, "byteOffset": 60, "byteLength": 6}, {"buffer": 0, "byteOffset": 68, "byteLength": 12}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+                    {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"},
+                    {"bufferView": 2, "componentType": 5123, "count": 3, "type": "SCALAR"},
+                    {"bufferView": 3, "componentType": 5121, "normalized": true, "count": 3, "type": "VEC4"},
+                    {"bufferView": 0, "componentType": 5126, "count": 2, "type": "VEC3"}]
+    })");
+    REQUIRE(bin.size() == 80);
+    const std::vector<unsigned char> glb = make_glb(j.dump(), bin);
+    const scanrast::Model m = scanrast::load_glb_from_memory(glb, "hand.glb");
+
+    // Draws: node 0's triangle, node 1's strip (3 vertices: 1 triangle); its lines are skipped.
+    REQUIRE(m.draws.size() == 2);
+    Mat identity{};
+    for (int i = 0; i < 4; ++i) identity[i][i] = 1.0;
+    const Mat w0 = mul(identity, local_matrix(j["nodes"][0])), w1 = mul(w0, local_matrix(j["nodes"][1]));
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) {
+            CHECK(m.draws[0].model[c][r] == doctest::Approx(w0[c][r]).epsilon(1e-6));
+            CHECK(m.draws[1].model[c][r] == doctest::Approx(w1[c][r]).epsilon(1e-6));
+        }
+    const scanrast::Mesh& tri = m.meshes[m.draws[0].mesh].mesh;
+    const scanrast::Mesh& strip = m.meshes[m.draws[1].mesh].mesh;
+    CHECK(tri.triangle_count() == 1);
+    CHECK(strip.triangle_count() == 1);
+    // Flat normals (none in the file; NORMAL of 2 elements for 3 positions is left out, warned).
+    for (const glm::vec3& n : tri.normals) CHECK(n == glm::vec3(0, 0, 1));
+    for (const glm::vec3& n : strip.normals) CHECK(n == glm::vec3(0, 0, 1));
+    const auto warned = [&](const std::string& s) {
+        return std::any_of(m.warnings.begin(), m.warnings.end(), [&](auto& w) { return w.find(s) != std::string::npos; });
+    };
+    CHECK(warned("NORMAL has 2 elements for 3 positions"));
+    CHECK(warned("points or lines"));
+    // Colours (normalized bytes) and texcoords (v stored as 1 - v), per corner of the triangle.
+    REQUIRE(tri.colours.size() == 3);
+    REQUIRE(tri.texcoords.size() == 3);
+    const glm::vec3 colours[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const glm::vec2 uv[3] = {{0, 1}, {1, 1}, {0, 0}};  // the file's (0, 0), (1, 0), (0, 1)
+    for (std::size_t k = 0; k < 3; ++k) {
+        const std::uint32_t v = tri.indices[k];
+        CHECK(tri.colours[v] == colours[k]);
+        CHECK(tri.texcoords[v] == uv[k]);
+    }
+    // Material 0 by the README's formulas: base (1, 0.5, 0.2), m 0.5, r 0.3.
+    REQUIRE(m.materials.size() == 2);
+    const scanrast::ModelMaterial& m0 = m.materials[0];
+    const glm::vec3 base(1, 0.5f, 0.2f);
+    for (int c = 0; c < 3; ++c) {
+        CHECK(m0.material.diffuse[c] == doctest::Approx(base[c] * (1 - 0.75 * 0.5)));
+        CHECK(m0.material.ambient[c] == doctest::Approx(base[c] * (1 - 0.75 * 0.5)));
+        CHECK(m0.material.specular[c] == doctest::Approx((0.04 + (base[c] - 0.04) * 0.5) * (1 - 0.3)));
+    }
+    CHECK(m0.material.shininess == doctest::Approx(128.0));  // 2 / 0.3^4 - 2 = 244.9, clamped
+    CHECK(m0.material.alpha == doctest::Approx(0.6));
+    CHECK(m0.alpha_mode == scanrast::AlphaMode::mask);
+    CHECK(m0.alpha_cutoff == doctest::Approx(0.4));
+    const scanrast::Pipeline p0 = scanrast::model_pipeline(m, m.draws[0], {});
+    CHECK(p0.alpha_cutoff == doctest::Approx(0.4));
+    CHECK(p0.options.cull == scanrast::CullMode::none);  // doubleSided
+    CHECK(p0.options.blend == scanrast::BlendMode::none);
+    // Material 1: the defaults (base 1, metallic 1, roughness 1), BLEND.
+    const scanrast::ModelMaterial& m1 = m.materials[1];
+    CHECK(m1.material.diffuse == glm::vec3(0.25f));
+    CHECK(m1.material.specular == glm::vec3(0.0f));
+    CHECK(m1.material.shininess == 1.0f);  // 2 / 1 - 2 = 0, clamped to 1
+    CHECK(m1.material.emission == glm::vec3(0.1f, 0, 0));
+    const scanrast::Pipeline p1 = scanrast::model_pipeline(m, m.draws[1], {});
+    CHECK(p1.options.blend == scanrast::BlendMode::alpha);
+    CHECK(p1.options.cull == scanrast::CullMode::back);
+    CHECK(p1.alpha_cutoff == 0.0f);
+    draw_both_paths(m);
+
+    // The same GLB with an index accessor running past its buffer view, and with a sparse accessor.
+    json past = j;
+    past["accessors"][2]["count"] = 4;
+    CHECK_THROWS_WITH_AS(scanrast::load_glb_from_memory(make_glb(past.dump(), bin), "past.glb"),
+                         doctest::Contains("past.glb: mesh 0 primitive 0 indices (accessor 2): 4 elements do not fit"),
+                         scanrast::error);
+    json offset = j;
+    offset["bufferViews"][0]["byteLength"] = 1000;
+    CHECK_THROWS_WITH_AS(scanrast::load_glb_from_memory(make_glb(offset.dump(), bin), "view.glb"),
+                         doctest::Contains("lies outside buffer 0"), scanrast::error);
+    json cycle = j;
+    cycle["nodes"][1]["children"] = json::array({0});
+    CHECK_THROWS_WITH_AS(scanrast::load_glb_from_memory(make_glb(cycle.dump(), bin), "cycle.glb"),
+                         doctest::Contains("node 0 is its own ancestor"), scanrast::error);
+    json uint_indices = j;  // 32-bit indices, read exactly
+    uint_indices["accessors"][2]["componentType"] = 5125;
+    uint_indices["accessors"][2]["count"] = 2;  // 8 bytes: two uint32 (0 | 1 << 16, 2): index 65536 is out of range
+    uint_indices["bufferViews"][2]["byteLength"] = 8;
+    CHECK_THROWS_WITH_AS(scanrast::load_glb_from_memory(make_glb(uint_indices.dump(), bin), "u32.glb"),
+                         doctest::Contains("index 65536 at position 0 is out of range (3 vertices)"), scanrast::error);
+}

@@ -65,7 +65,10 @@
 // a file that is missing, empty, not parseable, or refers to data it does
 // not have (an index out of range, an accessor past its buffer, a
 // non-finite position, a recursive node hierarchy, a buffer that is missing).
-// Nothing is drawn from a file that failed: there is no partial model.
+// What a load can skip instead, each with a warning (a partial load): faces
+// with fewer than 3 corners, unknown materials and textures, points and
+// lines, the last vertices of a triangle list that is not a multiple of 3,
+// an attribute whose count differs from POSITION's (normals then generated).
 
 #include "../detail/config.hpp"
 #if SCANRAST_CXX20
@@ -686,11 +689,10 @@ struct GltfReader {
                  ", not an unsigned integer");
         if (ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
             // Through floats would round above 2^24: read the bits again, exactly.
-            const std::vector<float> f = floats(index, 1, what);
-            (void)f;  // checked the layout
-            const tinygltf::BufferView& v = g.bufferViews[std::size_t(a.bufferView < 0 ? 0 : a.bufferView)];
-            std::vector<std::uint32_t> out(a.count, 0u);
+            const std::vector<float> f = floats(index, 1, what);  // checks the layout (or zeros)
+            std::vector<std::uint32_t> out(f.size(), 0u);
             if (a.bufferView < 0) return out;
+            const tinygltf::BufferView& v = g.bufferViews[std::size_t(a.bufferView)];
             const std::size_t stride = v.byteStride != 0 ? v.byteStride : 4;
             const unsigned char* base = g.buffers[std::size_t(v.buffer)].data.data() + v.byteOffset + a.byteOffset;
             for (std::size_t i = 0; i < out.size(); ++i) std::memcpy(&out[i], base + i * stride, 4);
