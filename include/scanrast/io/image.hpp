@@ -1,7 +1,8 @@
 #pragma once
 // Image files through OpenImageIO: write a colour buffer to any format OIIO
 // writes (PNG, EXR, TIFF, ...; chosen by the file name's extension) and
-// read an image back. This is the only scanrast header that needs OIIO.
+// read an image back. With model.hpp (which includes it), the only scanrast
+// headers that need OIIO.
 
 #include "../detail/config.hpp"
 #if SCANRAST_CXX20
