@@ -502,6 +502,11 @@ TEST_CASE("OBJ from memory: indices out of range are errors naming the face, bef
     CHECK_THROWS_WITH_AS(scanrast::load_obj_from_string("v 0 0 0\n", {}, "nofaces.obj"),
                          doctest::Contains("nofaces.obj: has no faces"), scanrast::error);
     CHECK_THROWS_WITH_AS(scanrast::load_obj_from_string("   \n"), doctest::Contains("is empty"), scanrast::error);
+    // A position beyond float is not finite: an error; a normal that is not finite is taken as (0, 0, 1).
+    CHECK_THROWS_WITH_AS(scanrast::load_obj_from_string("v 1e39 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", {}, "big.obj"),
+                         doctest::Contains("big.obj: face 1 has a vertex that is not finite"), scanrast::error);
+    const scanrast::Model nn = scanrast::load_obj_from_string(tri + "vn 0 1e39 0\nf 1//1 2//1 3//1\n");
+    for (const glm::vec3& n : nn.meshes[0].mesh.normals) CHECK(n == glm::vec3(0, 0, 1));
     // Relative (negative) indices are the file's own: -1 is the last vertex so far.
     const scanrast::Model m = scanrast::load_obj_from_string(tri + "f -3 -2 -1\n");
     CHECK(m.meshes[0].mesh.positions[2] == glm::vec3(0, 1, 0));
