@@ -117,6 +117,8 @@ if(TARGET scanrast::OpenImageIO)
     set(SCANRAST_IO_MODELS OFF)
     message(STATUS "scanrast: scanrast::io without <scanrast/io/model.hpp> (no tinyobjloader or TinyGLTF)")
   endif()
+  # For projects that add scanrast as a subdirectory (the imported target above is not visible there).
+  set_property(TARGET scanrast_io PROPERTY SCANRAST_MODELS ${SCANRAST_IO_MODELS})
 endif()
 
 # ---------------------------------------------------------------------------

@@ -109,6 +109,9 @@ file(GLOB SCANRAST_IO_HEADERS CONFIGURE_DEPENDS
 list(FILTER SCANRAST_CORE_HEADERS EXCLUDE REGEX "(foreach_pass|program_passes)\\.hpp$")
 list(SORT SCANRAST_CORE_HEADERS)
 list(SORT SCANRAST_IO_HEADERS)
+if(NOT TARGET scanrast::model_libraries)  # scanrast::io without the model loader's libraries
+  list(FILTER SCANRAST_IO_HEADERS EXCLUDE REGEX "scanrast/io/model\\.hpp$")
+endif()
 
 function(scanrast_header_check_sources out_var)
   set(sources)
