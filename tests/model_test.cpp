@@ -687,3 +687,29 @@ TEST_CASE("glTF by hand: T R S nodes, strips, colours, texcoords, generated norm
     CHECK_THROWS_WITH_AS(scanrast::load_glb_from_memory(make_glb(uint_indices.dump(), bin), "u32.glb"),
                          doctest::Contains("index 65536 at position 0 is out of range (3 vertices)"), scanrast::error);
 }
+
+TEST_CASE("glTF image URIs: relative to the file, %20 for a space; a missing image warns and draws the colour") {
+    const fs::path src = models / "glTF2/BoxTextured-glTF";
+    const fs::path dir = work_dir / "gltf uris";
+    fs::create_directories(dir / "tex dir");
+    fs::copy_file(src / "BoxTextured0.bin", dir / "BoxTextured0.bin");
+    fs::copy_file(src / "CesiumLogoFlat.png", dir / "tex dir" / "my logo.png");
+    json j = gltf_json(src / "BoxTextured.gltf");
+    j["images"][0]["uri"] = "tex%20dir/my%20logo.png";
+    std::ofstream(dir / "spaces.gltf") << j.dump();
+    j["images"][0]["uri"] = "no such.png";
+    std::ofstream(dir / "missing.gltf") << j.dump();
+
+    const scanrast::Model found = scanrast::load_model((dir / "spaces.gltf").string());
+    CHECK(found.warnings.empty());
+    REQUIRE(found.textures.size() == 1);
+    CHECK(found.materials[0].texture == 0);
+    const scanrast::Model missing = scanrast::load_model((dir / "missing.gltf").string());
+    CHECK(missing.textures.empty());
+    CHECK(missing.materials[0].texture == -1);
+    CHECK_FALSE(missing.warnings.empty());
+    CHECK(std::any_of(missing.warnings.begin(), missing.warnings.end(),
+                      [](const std::string& w) { return w.find("no such.png") != std::string::npos; }));
+    draw_both_paths(missing);
+    fs::remove_all(work_dir);
+}
