@@ -443,6 +443,7 @@ TEST_CASE("broken files: a clear error naming the file and the problem, or the d
     fails(models / "glTF2/RecursiveNodes/RecursiveNodes.gltf", "node 0 is its own ancestor");
     fails(models / "glTF2/wrongTypes/badArray.gltf", "nothing to draw");  // "primitives" is not an array
     fails(models / "invalid/empty.off", "unknown model format '.off'");
+    fails(models / "glTF/BoxTextured-glTF/BoxTextured.gltf", "is glTF 1.0; only glTF 2.0 is read");
     fails(models / "no/such/file.obj", "no such file");
 
     // malformed2.obj: an empty `f` and an unknown material: the other faces, in the default material, warned.

@@ -789,6 +789,8 @@ inline Model build_gltf(const std::string& file, const tinygltf::Model& g, const
             if (!line.empty()) model.warnings.push_back(file + ": " + line);
     }
     const GltfReader read{file, g};
+    if (!g.asset.version.empty() && g.asset.version[0] != '2')  // 1.0's meshes and materials are another schema
+        read.fail("is glTF " + g.asset.version + "; only glTF 2.0 is read");
 
     // Textures: each image once, made when a material first uses it.
     std::map<int, int> texture_of_image;
