@@ -16,9 +16,11 @@ list(SORT SCANRAST_TEST_SOURCES)
 # model_test needs the model loader (tinyobjloader, TinyGLTF), nlohmann-json
 # (it reads the glTF files' JSON itself) and Debian's assimp-testmodels.
 find_package(nlohmann_json CONFIG QUIET)
-if(NOT TARGET scanrast::model_libraries OR NOT TARGET nlohmann_json::nlohmann_json)
+if(NOT TARGET scanrast::model_libraries OR NOT TARGET nlohmann_json::nlohmann_json OR
+   NOT EXISTS "/usr/share/assimp/models/OBJ/spider.obj")
   list(FILTER SCANRAST_TEST_SOURCES EXCLUDE REGEX "/model_test\\.cpp$")
-  message(STATUS "scanrast: not building model_test (needs tinyobjloader, TinyGLTF and nlohmann_json)")
+  message(STATUS "scanrast: not building model_test (needs tinyobjloader, TinyGLTF, nlohmann_json and "
+    "assimp-testmodels' files in /usr/share/assimp/models)")
 endif()
 
 foreach(source IN LISTS SCANRAST_TEST_SOURCES)
