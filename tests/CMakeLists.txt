@@ -13,6 +13,15 @@ file(GLOB SCANRAST_TEST_SOURCES CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/fast/*_test.cpp")
 list(SORT SCANRAST_TEST_SOURCES)
+# model_test needs the model loader (tinyobjloader, TinyGLTF), nlohmann-json
+# (it reads the glTF files' JSON itself) and Debian's assimp-testmodels.
+find_package(nlohmann_json CONFIG QUIET)
+if(NOT TARGET scanrast::model_libraries OR NOT TARGET nlohmann_json::nlohmann_json OR
+   NOT EXISTS "/usr/share/assimp/models/OBJ/spider.obj")
+  list(FILTER SCANRAST_TEST_SOURCES EXCLUDE REGEX "/model_test\\.cpp$")
+  message(STATUS "scanrast: not building model_test (needs tinyobjloader, TinyGLTF, nlohmann_json and "
+    "assimp-testmodels' files in /usr/share/assimp/models)")
+endif()
 
 foreach(source IN LISTS SCANRAST_TEST_SOURCES)
   get_filename_component(name "${source}" NAME_WLE)
@@ -41,6 +50,9 @@ foreach(source IN LISTS SCANRAST_TEST_SOURCES)
     WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
   set_tests_properties(${name} PROPERTIES LABELS "unit")
 endforeach()
+if(TARGET model_test)
+  target_link_libraries(model_test PRIVATE nlohmann_json::nlohmann_json)
+endif()
 # Every pass compiles here, those this machine cannot run included.
 set_target_properties(fast_dispatch_test PROPERTIES SCANRAST_EVERY_PASS ON)
 
@@ -99,6 +111,9 @@ file(GLOB SCANRAST_IO_HEADERS CONFIGURE_DEPENDS
 list(FILTER SCANRAST_CORE_HEADERS EXCLUDE REGEX "(foreach_pass|program_passes)\\.hpp$")
 list(SORT SCANRAST_CORE_HEADERS)
 list(SORT SCANRAST_IO_HEADERS)
+if(NOT TARGET scanrast::model_libraries)  # scanrast::io without the model loader's libraries
+  list(FILTER SCANRAST_IO_HEADERS EXCLUDE REGEX "scanrast/io/model\\.hpp$")
+endif()
 
 function(scanrast_header_check_sources out_var)
   set(sources)
