@@ -252,18 +252,25 @@ SCANRAST_LANE_INLINE void sample(const Texture& tex, const Sampler& sm, const Fr
                        ddy(in, k), ddy(in, k + 1), out, in.active);
 }
 
+// GL_MODULATE by Pipeline::texture at varyings k and k + 1. Not inlined:
+// the sampler's registers and stack would weigh on every untextured draw
+// of the built-in programs (a third of the blend scene's time).
+template <int V>
+[[gnu::noinline, gnu::cold]] inline void modulate(const VertexUniforms& v, const FragmentIn<Lanes, V>& in, int k,
+                                       FragmentOut<Lanes>& out) {
+    simd::F texel[4];
+    sample(*v.texture, v.sampler, in, k, texel);
+    SCANRAST_UNROLL
+    for (int c = 0; c < 4; ++c) out.colour[c] = out.colour[c] * texel[c];
+}
+
 // How the built-in lighting's fragments end (programs/gouraud.hpp,
-// phong.hpp): GL_MODULATE by Pipeline::texture at varyings k and k + 1,
-// then the alpha test (Pipeline::alpha_cutoff: alpha below it discarded).
+// phong.hpp): the texture, then the alpha test (Pipeline::alpha_cutoff:
+// alpha below it discarded).
 template <int V>
 SCANRAST_LANE_INLINE void modulate_and_test(const VertexUniforms& v, const FragmentIn<Lanes, V>& in, int k,
                                             FragmentOut<Lanes>& out) {
-    if (v.texture != nullptr) {
-        simd::F texel[4];
-        sample(*v.texture, v.sampler, in, k, texel);
-        SCANRAST_UNROLL
-        for (int c = 0; c < 4; ++c) out.colour[c] = out.colour[c] * texel[c];
-    }
+    if (v.texture != nullptr) modulate(v, in, k, out);
     if (v.alpha_cutoff > 0.0f) out.discard = out.discard | (out.colour[3] < simd::F::set1(v.alpha_cutoff));
 }
 
