@@ -288,24 +288,12 @@ int main(int argc, char** argv) {
             // The fast path against the reference: the same pixels covered (depth written), colours within 1/255
             // but where the footprint in float and in double pick another texel or level at a boundary.
             {
-                int covered = 0, coverage_differs = 0, off = 0;
-                double worst = 0.0;
-                for (int p = 0; p < 6; ++p)
-                    for (int y = 0; y < h; ++y)
-                        for (int x = 0; x < w; ++x) {
-                            const bool a = fig.depth(p, x, y) < 1.0f, b = ref.depth(p, x, y) < 1.0f;
-                            coverage_differs += a != b;
-                            if (!a || !b) continue;
-                            ++covered;
-                            const double d = max_channel_difference(glm::dvec3(ref.read(p, x, y)), fig.read(p, x, y));
-                            off += d > 1.0 / 255.0;
-                            worst = std::max(worst, d);
-                        }
+                const PathComparison c = compare_paths(fig, ref, 0, 6, w, h);
                 ex.check(
-                    covered > 100000 && coverage_differs == 0 && off * 500 <= covered,
+                    c.covered > 100000 && c.coverage_differs == 0 && c.off * 500 <= c.covered,
                     format("fast path against Path::reference, all six panels: %d pixels covered, %d covered by one "
                            "only; %d differ by more than 1/255 (worst %.3f)",
-                           covered, coverage_differs, off, worst));
+                           c.covered, c.coverage_differs, c.off, c.worst));
             }
 
             for (int i = 0; i < 6; ++i) fig.label(i, panels[i].label);

@@ -257,24 +257,12 @@ int main(int argc, char** argv) {
             // The fast path against the reference (panels 2 and 3): the same pixels, the same comparisons but
             // where float rounding moves a fragment across a map texel's edge or the bias.
             {
-                int covered = 0, off = 0, coverage_differs = 0;
-                double worst = 0.0;
-                for (int p = 2; p < 4; ++p)
-                    for (int y = 0; y < h; ++y)
-                        for (int x = 0; x < w; ++x) {
-                            const bool a = fig.depth(p, x, y) < 1.0f, b = ref.depth(p, x, y) < 1.0f;
-                            coverage_differs += a != b;
-                            if (!a || !b) continue;
-                            ++covered;
-                            const double d = max_channel_difference(glm::dvec3(ref.read(p, x, y)), fig.read(p, x, y));
-                            off += d > 1.0 / 255.0;
-                            worst = std::max(worst, d);
-                        }
+                const PathComparison c = compare_paths(fig, ref, 2, 4, w, h);
                 ex.check(
-                    covered > 50000 && coverage_differs == 0 && off * 1000 <= covered,
+                    c.covered > 50000 && c.coverage_differs == 0 && c.off * 1000 <= c.covered,
                     format("fast path against Path::reference (one tap and PCF): %d pixels covered, %d by one only; "
                            "%d differ by more than 1/255 (worst %.3f)",
-                           covered, coverage_differs, off, worst));
+                           c.covered, c.coverage_differs, c.off, c.worst));
             }
 
             draw_crosshair(fig, 2, cpx, glm::vec3(0.2f, 0.9f, 1.0f));

@@ -394,6 +394,29 @@ inline double max_channel_difference(glm::dvec3 a, glm::vec4 b) {
     return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
 }
 
+// Panels [first, last) of a figure drawn on the fast path against the same
+// drawn on the reference: pixels covered (depth written) by both, by one
+// only, those whose colours differ by more than 1/255, and the worst difference.
+struct PathComparison {
+    int covered = 0, coverage_differs = 0, off = 0;
+    double worst = 0.0;
+};
+inline PathComparison compare_paths(const Figure& fast, const Figure& ref, int first, int last, int w, int h) {
+    PathComparison c;
+    for (int p = first; p < last; ++p)
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const bool a = fast.depth(p, x, y) < 1.0f, b = ref.depth(p, x, y) < 1.0f;
+                c.coverage_differs += a != b;
+                if (!a || !b) continue;
+                ++c.covered;
+                const double d = max_channel_difference(glm::dvec3(ref.read(p, x, y)), fast.read(p, x, y));
+                c.off += d > 1.0 / 255.0;
+                c.worst = std::max(c.worst, d);
+            }
+    return c;
+}
+
 struct Peak {
     int x = 0, y = 0;
     double value = -1.0;

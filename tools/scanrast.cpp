@@ -109,43 +109,35 @@ template <class T, std::size_t N> const char* choice_name(const Choice<T> (&choi
     return "?";
 }
 
-// "R,G,B,A": four numbers in [0, 1].
-glm::vec4 parse_clear(const std::string& s) {
-    glm::vec4 c(0.0f);
+// Exactly `count` comma-separated numbers, each one `accept` takes, into out.
+template <class Accept> bool parse_numbers(const std::string& s, int count, float* out, Accept&& accept) {
     std::size_t start = 0;
-    int n = 0;
-    bool ok = true;
-    for (; ok; ++n) {
+    for (int n = 0; n < count; ++n) {
         const std::size_t comma = s.find(',', start);
+        if ((comma == std::string::npos) != (n == count - 1)) return false;
         const std::string part = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
         char* end = nullptr;
         const double v = std::strtod(part.c_str(), &end);
-        ok = n < 4 && !part.empty() && *end == '\0' && v >= 0.0 && v <= 1.0;  // NaN fails the comparisons
-        if (ok) c[n] = float(v);
-        if (comma == std::string::npos) break;
+        if (part.empty() || *end != '\0' || !accept(v)) return false;
+        out[n] = float(v);
         start = comma + 1;
     }
-    if (!ok || n != 3) throw scanrast::error("--clear '" + s + "' is not R,G,B,A (four numbers in [0, 1])");
+    return true;
+}
+
+// "R,G,B,A": four numbers in [0, 1].
+glm::vec4 parse_clear(const std::string& s) {
+    glm::vec4 c(0.0f);
+    if (!parse_numbers(s, 4, &c[0], [](double v) { return v >= 0.0 && v <= 1.0; }))  // NaN fails the comparisons
+        throw scanrast::error("--clear '" + s + "' is not R,G,B,A (four numbers in [0, 1])");
     return c;
 }
 
 // "X,Y,Z": three finite numbers.
 glm::vec3 parse_vec3(const std::string& option, const std::string& s) {
     glm::vec3 v(0.0f);
-    std::size_t start = 0;
-    int n = 0;
-    bool ok = true;
-    for (; ok; ++n) {
-        const std::size_t comma = s.find(',', start);
-        const std::string part = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        char* end = nullptr;
-        const double x = std::strtod(part.c_str(), &end);
-        ok = n < 3 && !part.empty() && *end == '\0' && std::isfinite(x) && std::abs(x) < 1e30;
-        if (ok) v[n] = float(x);
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-    }
-    if (!ok || n != 2) throw scanrast::error(option + " '" + s + "' is not X,Y,Z (three finite numbers)");
+    if (!parse_numbers(s, 3, &v[0], [](double x) { return std::isfinite(x) && std::abs(x) < 1e30; }))
+        throw scanrast::error(option + " '" + s + "' is not X,Y,Z (three finite numbers)");
     return v;
 }
 

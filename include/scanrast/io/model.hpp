@@ -355,17 +355,21 @@ struct ObjCorner {
     int v, vt, vn;
 };
 
+// A loader library's warnings, a line each, as the model's (naming its file;
+// tinyobjloader ends some with a line of ".").
+inline void add_library_warnings(Model& model, const std::string& text) {
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);)
+        if (!line.empty() && line != ".") model.warnings.push_back(model.path + ": " + line);
+}
+
 inline Model build_obj(const std::string& file, const std::filesystem::path& dir, const tinyobj::attrib_t& attrib,
                        const std::vector<tinyobj::shape_t>& shapes,
                        const std::vector<tinyobj::material_t>& materials, const std::string& library_warnings,
                        const ModelOptions& options) {
     Model model;
     model.path = file;
-    if (!library_warnings.empty()) {
-        std::istringstream lines(library_warnings);
-        for (std::string line; std::getline(lines, line);)
-            if (!line.empty() && line != ".") model.warnings.push_back(file + ": " + line);
-    }
+    add_library_warnings(model, library_warnings);
     const std::size_t nv = attrib.vertices.size() / 3, nn = attrib.normals.size() / 3,
                       nt = attrib.texcoords.size() / 2;
     const bool has_colours = !attrib.colors.empty() && attrib.colors.size() == attrib.vertices.size();
@@ -783,11 +787,7 @@ inline Model build_gltf(const std::string& file, const tinygltf::Model& g, const
                         const ModelOptions& options) {
     Model model;
     model.path = file;
-    if (!library_warnings.empty()) {
-        std::istringstream lines(library_warnings);
-        for (std::string line; std::getline(lines, line);)
-            if (!line.empty()) model.warnings.push_back(file + ": " + line);
-    }
+    add_library_warnings(model, library_warnings);
     const GltfReader read{file, g};
     if (!g.asset.version.empty() && g.asset.version[0] != '2')  // 1.0's meshes and materials are another schema
         read.fail("is glTF " + g.asset.version + "; only glTF 2.0 is read");
