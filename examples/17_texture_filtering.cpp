@@ -288,7 +288,7 @@ int main(int argc, char** argv) {
             // The fast path against the reference: the same pixels covered (depth written), colours within 1/255
             // but where the footprint in float and in double pick another texel or level at a boundary.
             {
-                const PathComparison c = compare_paths(fig, ref, 0, 6, w, h);
+                const PanelComparison c = compare_panels(fig, ref, 0, 6, w, h);
                 ex.check(
                     c.covered > 100000 && c.coverage_differs == 0 && c.off * 500 <= c.covered,
                     format("fast path against Path::reference, all six panels: %d pixels covered, %d covered by one "

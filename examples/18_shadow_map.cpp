@@ -257,7 +257,7 @@ int main(int argc, char** argv) {
             // The fast path against the reference (panels 2 and 3): the same pixels, the same comparisons but
             // where float rounding moves a fragment across a map texel's edge or the bias.
             {
-                const PathComparison c = compare_paths(fig, ref, 2, 4, w, h);
+                const PanelComparison c = compare_panels(fig, ref, 2, 4, w, h);
                 ex.check(
                     c.covered > 50000 && c.coverage_differs == 0 && c.off * 1000 <= c.covered,
                     format("fast path against Path::reference (one tap and PCF): %d pixels covered, %d by one only; "

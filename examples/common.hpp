@@ -397,12 +397,12 @@ inline double max_channel_difference(glm::dvec3 a, glm::vec4 b) {
 // Panels [first, last) of a figure drawn on the fast path against the same
 // drawn on the reference: pixels covered (depth written) by both, by one
 // only, those whose colours differ by more than 1/255, and the worst difference.
-struct PathComparison {
+struct PanelComparison {
     int covered = 0, coverage_differs = 0, off = 0;
     double worst = 0.0;
 };
-inline PathComparison compare_paths(const Figure& fast, const Figure& ref, int first, int last, int w, int h) {
-    PathComparison c;
+inline PanelComparison compare_panels(const Figure& fast, const Figure& ref, int first, int last, int w, int h) {
+    PanelComparison c;
     for (int p = first; p < last; ++p)
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
