@@ -464,6 +464,36 @@ private:
     FlushTimings timings_;
 };
 
+namespace detail {
+// Clip-space vertices as a mesh for the programs that draw them (ClipColour,
+// RawTextured): the clip position as attribute 0 (and its xyz as the
+// position), the colour and its alpha; a triangle list's indices 0 .. n - 1.
+inline Mesh clip_space_mesh(std::span<const ClipVertex> vertices, std::span<const std::uint32_t> indices,
+                            bool triangle_list) {
+    if (vertices.size() > UINT32_MAX)
+        throw error("vertex count " + std::to_string(vertices.size()) + " is over 2^32 - 1");
+    Mesh m;
+    m.positions.resize(vertices.size());
+    m.colours.resize(vertices.size());
+    m.alphas.resize(vertices.size());
+    m.attributes.push_back({4, std::vector<float>(4 * vertices.size())});
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+        const ClipVertex& v = vertices[i];
+        m.positions[i] = glm::vec3(v.position);
+        m.colours[i] = glm::vec3(v.colour);
+        m.alphas[i] = v.colour.a;
+        for (int c = 0; c < 4; ++c) m.attributes[0].values[4 * i + std::size_t(c)] = v.position[c];
+    }
+    if (triangle_list) {
+        m.indices.resize(vertices.size());
+        for (std::size_t i = 0; i < vertices.size(); ++i) m.indices[i] = std::uint32_t(i);
+    } else {
+        m.indices.assign(indices.begin(), indices.end());
+    }
+    return m;
+}
+}  // namespace detail
+
 namespace fast {
 // The Renderer that draw() and draw_clip() use on the calling thread: one
 // per thread (never shared, so no locking and no order between threads),
@@ -516,26 +546,7 @@ inline Stats draw_clip(Framebuffer& fb, std::span<const ClipVertex> vertices, st
 // attribute 0 is the clip position.
 inline Stats draw_clip_program(const FramebufferView& fb, std::span<const ClipVertex> vertices,
                                std::span<const std::uint32_t> indices, bool triangle_list, const Options& o) {
-    if (vertices.size() > UINT32_MAX)
-        throw error("vertex count " + std::to_string(vertices.size()) + " is over 2^32 - 1");
-    Mesh m;
-    m.positions.resize(vertices.size());
-    m.colours.resize(vertices.size());
-    m.alphas.resize(vertices.size());
-    m.attributes.push_back({4, std::vector<float>(4 * vertices.size())});
-    for (std::size_t i = 0; i < vertices.size(); ++i) {
-        const ClipVertex& v = vertices[i];
-        m.positions[i] = glm::vec3(v.position);
-        m.colours[i] = glm::vec3(v.colour);
-        m.alphas[i] = v.colour.a;
-        for (int c = 0; c < 4; ++c) m.attributes[0].values[4 * i + std::size_t(c)] = v.position[c];
-    }
-    if (triangle_list) {
-        m.indices.resize(vertices.size());
-        for (std::size_t i = 0; i < vertices.size(); ++i) m.indices[i] = std::uint32_t(i);
-    } else {
-        m.indices.assign(indices.begin(), indices.end());
-    }
+    const Mesh m = detail::clip_space_mesh(vertices, indices, triangle_list);
     Renderer& r = thread_renderer(o.threads);
     static constexpr detail::ClipColourUniforms uniforms{};  // flat shading from o, as Gouraud
     r.draw_program(m, &uniforms, *detail::ProgramTable<detail::ClipColourUniforms>::for_width(r.simd_width()), o);

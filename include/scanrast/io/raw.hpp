@@ -186,16 +186,7 @@ Stats render_raw(const RawTriangles& raw, BasicFramebuffer<Colour>& fb, const Ra
         if (raw.texcoords.size() != raw.vertices.size())
             throw error("raw triangles have " + std::to_string(raw.texcoords.size()) + " texture coordinates for " +
                         std::to_string(raw.vertices.size()) + " vertices");
-        Mesh m;
-        m.attributes.push_back({4, std::vector<float>(4 * raw.vertices.size())});
-        for (std::size_t i = 0; i < raw.vertices.size(); ++i) {
-            const ClipVertex& v = raw.vertices[i];
-            m.positions.push_back(glm::vec3(v.position));
-            m.colours.push_back(glm::vec3(v.colour));
-            m.alphas.push_back(v.colour.a);
-            m.indices.push_back(std::uint32_t(i));
-            for (int c = 0; c < 4; ++c) m.attributes[0].values[4 * i + std::size_t(c)] = v.position[c];
-        }
+        Mesh m = detail::clip_space_mesh(raw.vertices, {}, true);
         m.texcoords = raw.texcoords;
         validate(options.sampler);
         const detail::RawTexturedUniforms u{options.texture, options.sampler};
