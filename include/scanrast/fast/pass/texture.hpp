@@ -22,6 +22,29 @@ using simd::I;
 using simd::M;
 constexpr int N = simd::width;
 
+// log2(x) for finite x > 0, for the level of detail: simd::log2's series in
+// s = (m - 1) / (m + 1), the quotient from a reciprocal estimate refined
+// once (no division on the way to the level; relative error about 1e-7,
+// far below what moves a level or a trilinear weight), four terms (the next
+// is below 1e-8). A subnormal x comes out near -126, still magnified.
+SCANRAST_LANE_INLINE F lod_log2(F x) {
+    const I bits = simd::as_int(x);
+    const I e = (bits.shr<23>() & I::set1(0xff)) - I::set1(127);
+    F m = simd::as_float((bits & I::set1(0x007fffff)) | I::set1(0x3f800000));  // [1, 2)
+    const M big = m > F::set1(1.41421356f);
+    m = simd::select(big, m * F::set1(0.5f), m);
+    const F ef = simd::to_float(e) + simd::select(big, F::set1(1.0f), F::set1(0.0f));
+    const F d = m + F::set1(1.0f);
+    F r = simd::rcp_estimate(d);
+    r = r * simd::fmadd(F::set1(-1.0f) * d, r, F::set1(2.0f));  // Newton: r (2 - d r)
+    const F q = (m - F::set1(1.0f)) * r, q2 = q * q;
+    F p = F::set1(2.0f / 7.0f);
+    p = simd::fmadd(p, q2, F::set1(2.0f / 5.0f));
+    p = simd::fmadd(p, q2, F::set1(2.0f / 3.0f));
+    p = simd::fmadd(p, q2, F::set1(2.0f));
+    return simd::fmadd(p * q, F::set1(1.44269504f), ef);
+}
+
 // One axis of the level each lane reads: its size in texels (as int and
 // float) and the reciprocal the wrap reduces by, exactly as the scalar
 // wrap's float(1 / size).
@@ -168,7 +191,7 @@ SCANRAST_LANE_INLINE void sample_grad(const Texture& tex, const Sampler& sm, sim
         const float lo = sm.min_lod == sm.min_lod ? sm.min_lod : -1000.0f;
         const float hi = sm.max_lod == sm.max_lod ? sm.max_lod : 1000.0f;
         const M zero_rho = rho2 == F::set1(0.0f);
-        lambda = simd::fmadd(simd::log2(simd::select(zero_rho, F::set1(1.0f), rho2)), F::set1(0.5f), F::set1(bias));
+        lambda = simd::fmadd(lod_log2(simd::select(zero_rho, F::set1(1.0f), rho2)), F::set1(0.5f), F::set1(bias));
         lambda = simd::select(zero_rho, F::set1(lo), lambda);
         lambda = simd::min(simd::max(lambda, F::set1(lo)), F::set1(hi));
     }
