@@ -76,6 +76,24 @@ template <class P> Diff compare(const BasicFramebuffer<P>& a, const BasicFramebu
     return d;
 }
 
+// A pipeline's draw of `mesh` on both paths into w x h framebuffers cleared
+// to transparent black: checks the Stats are the same, returns the
+// reference's Stats and how the images differ.
+struct BothPaths {
+    Stats reference;
+    Diff diff;
+};
+BothPaths draw_both_paths(const Mesh& mesh, Pipeline p, int w, int h) {
+    Framebuffer ref(w, h), fast(w, h);
+    ref.clear({0, 0, 0, 0});
+    fast.clear({0, 0, 0, 0});
+    p.options.path = Path::reference;
+    const Stats sr = draw(ref, mesh, p);
+    p.options.path = Path::fast;
+    CHECK(draw(fast, mesh, p) == sr);
+    return {sr, compare(ref, fast)};
+}
+
 }  // namespace
 
 TEST_CASE("a program covers the reference's pixels on the fast path, varyings within 1/255") {
@@ -586,18 +604,10 @@ TEST_CASE("the built-in lighting's diffuse texture: GL_MODULATE, the alpha test,
     for (const Shading shading : {Shading::flat, Shading::gouraud, Shading::phong}) {
         CAPTURE(int(shading));
         q.options.shading = shading;
-        Framebuffer ref(80, 80), fast(80, 80);
-        ref.clear({0, 0, 0, 0});
-        fast.clear({0, 0, 0, 0});
-        q.options.path = Path::reference;
-        const Stats sr = draw(ref, lit, q);
-        q.options.path = Path::fast;
-        const Stats sf = draw(fast, lit, q);
-        CHECK(sr.fragments_passed > 2000);
-        CHECK(sr == sf);
-        const Diff d = compare(ref, fast);
-        CHECK(d.coverage == 0);
-        CHECK(d.max <= 1);
+        const BothPaths b = draw_both_paths(lit, q, 80, 80);
+        CHECK(b.reference.fragments_passed > 2000);
+        CHECK(b.diff.coverage == 0);
+        CHECK(b.diff.max <= 1);
     }
 
     // A texture needs texture coordinates, a finite cutoff and a valid
@@ -630,14 +640,7 @@ TEST_CASE("the built-in lighting's diffuse texture: GL_MODULATE, the alpha test,
             CAPTURE(wrap_name(wrap));
             q.sampler.wrap_s = q.sampler.wrap_t = wrap;
             q.options.shading = Shading::gouraud;
-            Framebuffer ref(40, 40), fast(40, 40);
-            ref.clear({0, 0, 0, 0});
-            fast.clear({0, 0, 0, 0});
-            q.options.path = Path::reference;
-            const Stats sr = draw(ref, weird, q);
-            q.options.path = Path::fast;
-            CHECK(draw(fast, weird, q) == sr);
-            const Diff d = compare(ref, fast);
+            const Diff d = draw_both_paths(weird, q, 40, 40).diff;
             CHECK(d.coverage == 0);
             CHECK(d.max <= 1);
         }

@@ -145,7 +145,7 @@ inline Stats draw_lit_reference(const FramebufferView& fb, const Mesh& mesh, con
     check_texture_coordinates(mesh, p);
     fast::VertexUniforms v;
     fast::vertex_uniforms(p, v);
-    const std::uint32_t unused = unused_texcoords(v, v.per_pixel);
+    const std::uint32_t unused = unused_texcoords(v);
     const GouraudUniforms u{&v, !mesh.colours.empty()};
     if (v.per_pixel) {
         PhongUniforms phong;

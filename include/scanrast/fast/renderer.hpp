@@ -410,7 +410,7 @@ private:
         }
         d.program = k;
         d.program_flat = detail::flat_varyings(*k, d.raster.shading == Shading::flat) |
-                         detail::unused_texcoords(d.uniforms, d.uniforms.per_pixel);
+                         detail::unused_texcoords(d.uniforms);
     }
 
     // The slot of the next draw; it is queued (draws_used_ counts it) by queue_draw only.

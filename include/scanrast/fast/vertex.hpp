@@ -158,10 +158,10 @@ struct PhongUniforms : GouraudUniforms {
 };
 
 // The flat mask of the texture-coordinate varyings of a built-in lighting
-// program (Phong's where `per_pixel`) in a draw without a texture.
-inline std::uint32_t unused_texcoords(const fast::VertexUniforms& v, bool per_pixel) noexcept {
+// program (Phong's where the draw is lit per pixel) in a draw without a texture.
+inline std::uint32_t unused_texcoords(const fast::VertexUniforms& v) noexcept {
     if (v.texture != nullptr) return 0;
-    return 3u << (per_pixel ? PhongUniforms::texcoord_varying : GouraudUniforms::texcoord_varying);
+    return 3u << (v.per_pixel ? PhongUniforms::texcoord_varying : GouraudUniforms::texcoord_varying);
 }
 }  // namespace scanrast::detail
 #endif  // SCANRAST_CXX20
