@@ -14,6 +14,7 @@
 #include <scanrast/scanrast.hpp>
 
 #include "support/check.hpp"
+#include "support/random.hpp"
 
 struct VariedUniforms {
     glm::mat4 mvp{1.0f};
@@ -22,6 +23,8 @@ struct VariedUniforms {
 };
 struct ProbeUniforms {
     glm::mat4 mvp{1.0f};
+    bool visibility_first = false;    // Probe::visibility_first
+    std::uint64_t* shaded = nullptr;  // fragments shaded (active lanes), one thread only
 };
 struct TexturedUniforms {
     glm::mat4 mvp{1.0f};
@@ -225,6 +228,71 @@ TEST_CASE("a fragment sees its triangle's index in the draw and whether it faces
             const float first = fb.read(16, 14).a, second = fb.read(48, 14).a;
             CHECK(first == (front == FrontFace::ccw ? 1000.0f : 0.0f));
             CHECK(second == (front == FrontFace::cw ? 1001.0f : 1.0f));
+        }
+}
+
+TEST_CASE("visibility first: each pixel shaded once, the image, depth and counts of shading every fragment") {
+    // Random overlapping triangles inside the view volume (no clipping),
+    // both facings, drawn by Probe (which writes its varying, derivatives,
+    // primitive and facing) fragment by fragment and visibility first.
+    const unsigned seed = 20261224;
+    CAPTURE(seed);
+    std::mt19937 rng(seed);
+    Mesh m;
+    for (int i = 0; i < 300; ++i) {
+        for (int k = 0; k < 3; ++k) {
+            m.positions.push_back({float(test_support::rand_real(rng, -1.0, 1.0)), float(test_support::rand_real(rng, -1.0, 1.0)),
+                                   float(test_support::rand_real(rng, -0.9, 0.9))});
+            m.texcoords.push_back({float(test_support::rand_real(rng, 0.0, 4.0)), 0.0f});
+        }
+        for (int k = 0; k < 3; ++k) m.indices.push_back(std::uint32_t(3 * i + k));
+    }
+    // A w per vertex: perspective-correct interpolation sees different q's.
+    ProbeUniforms u;
+    u.mvp = glm::perspective(glm::radians(50.0f), 1.0f, 0.5f, 10.0f) * glm::translate(glm::mat4(1.0f), {0, 0, -3.0f});
+    for (const bool depth_test : {true, false})
+        for (const BlendMode blend : {BlendMode::none, BlendMode::additive}) {
+            CAPTURE(depth_test);
+            CAPTURE(int(blend));
+            Options o;
+            o.path = Path::fast;
+            o.threads = 1;
+            o.cull = CullMode::none;
+            o.depth_test = depth_test;
+            o.blend = blend;
+            FramebufferF fb[2] = {FramebufferF(97, 83), FramebufferF(97, 83)};
+            std::uint64_t shaded[2] = {0, 0};
+            Stats stats[2];
+            for (int k = 0; k < 2; ++k) {
+                fb[k].clear({0, 0, 0, -1});
+                u.visibility_first = k == 1;
+                u.shaded = &shaded[k];
+                stats[k] = draw(fb[k], m, u, o);
+            }
+            CHECK(stats[1].fragments_shaded == stats[0].fragments_shaded);
+            CHECK(stats[1].fragments_passed == stats[0].fragments_passed);
+            int covered = 0, differs = 0;
+            for (int y = 0; y < 83; ++y)
+                for (int x = 0; x < 97; ++x) {
+                    const glm::vec4 a = fb[0].read(x, y), b = fb[1].read(x, y);
+                    covered += a.a >= 0.0f;
+                    // The same triangle shows, its values within float rounding.
+                    differs += a.a != b.a || std::abs(a.r - b.r) > 1e-5f * (1.0f + std::abs(a.r)) ||
+                               std::abs(a.g - b.g) > 1e-4f * (1.0f + std::abs(a.g)) ||
+                               std::abs(a.b - b.b) > 1e-4f * (1.0f + std::abs(a.b)) ||
+                               fb[0].depth(x, y) != fb[1].depth(x, y);
+                }
+            CHECK(covered > 5000);
+            CHECK(differs == 0);
+            // Fragment by fragment every passing fragment is shaded; visibility
+            // first (unblended only) each covered pixel once.
+            CHECK(shaded[0] == stats[0].fragments_passed);
+            if (blend == BlendMode::none) {
+                CHECK(shaded[1] == std::uint64_t(covered));
+                CHECK(shaded[1] * 2 < shaded[0]);
+            } else {
+                CHECK(shaded[1] == shaded[0]);
+            }
         }
 }
 

@@ -25,6 +25,14 @@
 // A program that also declares `static constexpr bool shading_from_options
 // = true;` has every varying flat when Options::shading is Shading::flat
 // (as programs/gouraud.hpp, which draws both flat and Gouraud shading).
+// A program that declares `static bool visibility_first(const Uniforms&)`
+// promises that where it returns true its fragment function discards
+// nothing and computes its colour from its input and uniforms alone (it
+// writes nothing elsewhere): the fast path then draws such a draw, where
+// it does not blend, visibility first. Every fragment is depth tested (and
+// its depth written) in submission order, and the fragment function runs
+// only for each pixel's last passing fragment, the one an unblended draw
+// leaves: hidden fragments cost no shading. The image is the same.
 // The header is compiled once per pass because a compiler gives a function
 // the instruction set it is defined with: a template defined in an ordinary
 // header and instantiated with AVX2 lanes could not inline the AVX2 lane
@@ -64,6 +72,13 @@ template <class P> constexpr bool shading_from_options = [] {
     else
         return false;
 }();
+// Whether P's draw with uniforms u may be drawn visibility first (above).
+template <class P, class U> bool visibility_first(const U& u) {
+    if constexpr (requires { P::visibility_first(u); })
+        return bool(P::visibility_first(u));
+    else
+        return false;
+}
 // Whether a draw may make some of P's varyings flat beyond their
 // qualifiers: Options' flat shading (above), or, for a program declaring
 // `static constexpr bool flat_per_draw = true;` (the built-in lighting's,

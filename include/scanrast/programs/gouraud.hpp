@@ -20,6 +20,8 @@ struct Gouraud {
                                                        scanrast::Qualifier::smooth};
     static constexpr bool shading_from_options = true;
     static constexpr bool flat_per_draw = true;
+    // Without the alpha test nothing is discarded: hidden fragments need no shading.
+    static bool visibility_first(const Uniforms& u) { return !(u.lit->alpha_cutoff > 0.0f); }
 
     // The lit (or unlit) colour of a vertex (its alpha is the same for every
     // vertex: a uniform, not a varying).

@@ -13,6 +13,8 @@ struct Phong {
         scanrast::Qualifier::smooth, scanrast::Qualifier::smooth, scanrast::Qualifier::smooth,
         scanrast::Qualifier::smooth, scanrast::Qualifier::smooth};
     static constexpr bool flat_per_draw = true;
+    // Without the alpha test nothing is discarded: hidden fragments need no shading.
+    static bool visibility_first(const Uniforms& u) { return !(u.lit->alpha_cutoff > 0.0f); }
 
     template <class L>
     static void vertex(const Uniforms& u, const scanrast::VertexIn<L>& in, scanrast::VertexOut<L, 8>& out) {

@@ -360,9 +360,14 @@ SCANRAST_LANE_INLINE void store_fragment_colour(const PixelState& ps, std::byte*
 // set): depth test at depth z, then the varyings (`interpolate(in)` sets
 // in.varying and in.inv_q, only where some pixel passed), the fragment
 // function, discard, depth write, colour store. Returns the pixels written.
+//
+// Visibility first (`ids`, the row's triangle ids, not null): the passing
+// pixels' depth is written and their id set to `id` instead, for
+// shade_visible to shade.
 template <class P, int V, class Interpolate>
 SCANRAST_LANE_INLINE unsigned shade(const typename P::Uniforms& u, const PixelState& ps, FragmentIn<Lanes, V>& in,
-                                    const Rows& r, int x, M cover, F z, Interpolate&& interpolate) {
+                                    const Rows& r, int x, M cover, F z, Interpolate&& interpolate,
+                                    std::int32_t* ids = nullptr, std::int32_t id = -1) {
     M pass = cover;
     const bool whole = blend_whole_vectors && cover.all();
     F stored = z;
@@ -372,6 +377,13 @@ SCANRAST_LANE_INLINE unsigned shade(const typename P::Uniforms& u, const PixelSt
         // the depth function is the state's, chosen per vector.
         pass = pass & depth_pass<depth_func_of_state>(z, stored, ps.depth_func);
         if (!pass.any()) return 0;
+    }
+    if (ids) {
+        if (ps.depth_test && ps.depth_write) store_depth(r, x, z, pass, whole, stored);
+        const I mine = I::set1(id);  // padded rows: a whole vector always fits
+        (pass.all() ? mine : simd::as_int(simd::select(pass, simd::as_float(mine), simd::as_float(I::load(ids + x)))))
+            .store(ids + x);
+        return unsigned(std::popcount(pass.bits()));
     }
     interpolate(in);
     in.active = pass;
@@ -415,13 +427,100 @@ SCANRAST_LANE_INLINE void triangle_input(const Triangle& t, const ProgramPlanes<
     in.gradients = &p.gradients;
 }
 
+// Visibility first (program.hpp's visibility_first): what shade_visible
+// needs of a triangle whose fragments it shades, and the pixels' triangle
+// ids (the band's DeferredPixels rows, as per-pixel Phong's).
+template <int V> struct VisibleTriangle {
+    ProgramPlanes<V> planes;
+    EdgeFunction e1, e2;  // the barycentrics l1, l2 = E / area
+    double inv_area;
+    bool front_facing;
+    std::uint32_t primitive;
+};
+template <int V> struct Visibility {
+    DeferredPixels* pixels = nullptr;  // null: each fragment shaded as it comes
+    std::vector<VisibleTriangle<V>>* triangles = nullptr;
+};
+template <int V> inline Visibility<V> thread_visibility(const BandTarget& bt) {
+    thread_local std::vector<VisibleTriangle<V>> triangles;
+    DeferredPixels& d = thread_deferred_pixels();
+    d.prepare(bt.clip.y1 - bt.clip.y0, bt.width);
+    return {&d, &triangles};
+}
+
+// Visibility first, second half: the fragment function for each pixel the
+// ids hold, with its triangle's varyings, derivatives and depth there (the
+// barycentrics in double at each vector's first pixel, stepped in float
+// across it); one call per triangle a vector shows, its lanes active. Then
+// the ids are emptied.
+template <class P, int V = varying_count_of<P>>
+inline void shade_visible(const typename P::Uniforms& u, const PixelState& ps, const BandTarget& bt,
+                          const Visibility<V>& vis) {
+    constexpr std::size_t S = scanrast::detail::slots(V);
+    DeferredPixels& d = *vis.pixels;
+    const std::vector<VisibleTriangle<V>>& tris = *vis.triangles;
+    for (int row = 0; row < bt.clip.y1 - bt.clip.y0; ++row) {
+        const std::size_t rr = std::size_t(row);
+        if (d.lo[rr] >= d.hi[rr]) continue;
+        const int py = bt.clip.y0 + row;
+        std::int32_t* ids = d.row_ids(row);
+        const Rows r = rows_at(bt, memory_row(bt.height, py));
+        const int x0 = d.lo[rr] / N * N, x1 = d.hi[rr];
+        for (int x = x0; x < x1; x += N) {
+            const I id = I::load(ids + x);
+            const M pixels = id >= I::set1(0);
+            if (!pixels.any()) continue;
+            F colour[4] = {F::set1(0.0f), F::set1(0.0f), F::set1(0.0f), F::set1(0.0f)};
+            // The lanes left as a mask, not as bits in an integer: GCC 12 at
+            // -O1 may store such bits as 16 and reload them as 32 (kmovw).
+            M left = pixels;
+            for (bool first = true; left.any(); first = false) {
+                const std::int32_t ti = ids[x + std::countr_zero(left.bits())];
+                const M mine = (id >= I::set1(ti)) & (I::set1(ti) >= id);
+                left = left & ~mine;
+                const VisibleTriangle<V>& t = tris[std::size_t(ti)];
+                const ProgramPlanes<V>& p = t.planes;
+                const auto bary = [&](const EdgeFunction& e) {
+                    return simd::fmadd(F::ramp(), F::set1(float(double(e.a) * t.inv_area)),
+                                       F::set1(float(double(e(x, py)) * t.inv_area)));
+                };
+                const F l1 = bary(t.e1), l2 = bary(t.e2);
+                F flat[S];
+                SCANRAST_UNROLL
+                for (std::size_t k = 0; k < std::size_t(V); ++k) flat[k] = F::set1(p.flat[k]);
+                FragmentIn<Lanes, V> in;
+                in.front_facing = t.front_facing;
+                in.primitive = t.primitive;
+                in.gradients = &p.gradients;
+                interpolate_varyings<P>(p, flat, in, [&](int i) {
+                    return plane_at(broadcast(i == 0 ? p.q : p.v[i - 1]), l1, l2);
+                });
+                in.active = mine;
+                in.x = F::ramp() + F::set1(float(x) + 0.5f);
+                in.y = F::set1(float(py) + 0.5f);
+                in.z = simd::clamp01(plane_at(broadcast(p.z), l1, l2));
+                FragmentOut<Lanes> out;
+                SCANRAST_UNROLL
+                for (int i = 0; i < 4; ++i) out.colour[i] = F::set1(0.0f);
+                out.discard = M::first(0);
+                P::template fragment<Lanes>(u, in, out);
+                SCANRAST_UNROLL
+                for (int i = 0; i < 4; ++i) colour[i] = first ? out.colour[i] : simd::select(mine, out.colour[i], colour[i]);
+            }
+            store_fragment_colour(ps, r.colour, x, blend_whole_vectors && pixels.all(), colour, pixels);
+        }
+        std::fill(ids + x0, ids + x1, -1);
+        d.lo[rr] = int(d.stride), d.hi[rr] = 0;
+    }
+    vis.triangles->clear();
+}
+
 // One triangle into the rows of one band: every pixel of its box in lanes
 // when its edge values fit int32 (as rasterize_band_impl), else each row's
 // exact span (row_span) walked in lanes, every plane stepped along it.
-template <class P>
+template <class P, int V = varying_count_of<P>>
 inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const RasterState& s, const PixelState& state,
-                      const BandTarget& bt, ShadeCounts& counts) {
-    constexpr int V = varying_count_of<P>;
+                      const BandTarget& bt, ShadeCounts& counts, const Visibility<V>& vis = {}) {
     constexpr std::size_t S = scanrast::detail::slots(V);
     EdgeFunction e[3];
     SCANRAST_UNROLL
@@ -443,6 +542,17 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
     F flat[S];
     SCANRAST_UNROLL
     for (std::size_t k = 0; k < std::size_t(V); ++k) flat[k] = F::set1(p.flat[k]);
+    std::int32_t id = -1;  // visibility first: the triangle's index in vis.triangles
+    if (vis.pixels) {
+        id = std::int32_t(vis.triangles->size());
+        vis.triangles->push_back({p, e[1], e[2], 1.0 / double(area), t.front_facing, t.primitive});
+    }
+    // The row's triangle ids where visibility comes first, its pixels [x0, x1) touched.
+    const auto ids_of = [&](int py, int x0, int x1) -> std::int32_t* {
+        if (!vis.pixels) return nullptr;
+        vis.pixels->touch(py - bt.clip.y0, x0, x1);
+        return vis.pixels->row_ids(py - bt.clip.y0);
+    };
     if (xmax - xmin <= small_triangle_extent && ymax - ymin <= small_triangle_extent) {
         const PixelState ps = state;
         const F inv_area = F::set1(float(1.0 / double(area)));
@@ -463,6 +573,7 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
         for (int py = box.y0; py < box.y1; ++py) {
             const std::int32_t dy = py - box.y0;
             const Rows r = rows_at(bt, memory_row(bt.height, py));
+            std::int32_t* const ids = ids_of(py, box.x0, box.x1);
             in.y = F::set1(float(py) + 0.5f);
             I ev[3];
             SCANRAST_UNROLL
@@ -477,7 +588,7 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
                         u, ps, in, r, x, cover, simd::clamp01(plane_at(z, l1, l2)), [&](FragmentIn<Lanes, V>& f) {
                             interpolate_varyings<P>(p, flat, f,
                                                     [&](int i) { return plane_at(i == 0 ? q : v[i - 1], l1, l2); });
-                        });
+                        }, ids, id);
                 }
                 SCANRAST_UNROLL
                 for (int i = 0; i < 3; ++i) ev[i] = ev[i] + I::set1(step_x[i] * N);
@@ -499,6 +610,7 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
         const PixelState ps = state;
         const ProgramPlanes<V> lp = p;
         const Rows r = rows_at(bt, memory_row(bt.height, span.y));
+        std::int32_t* const ids = ids_of(span.y, span.x0, span.x1);
         const double l1 = double(e[1](span.x0, span.y)) * inv, l2 = double(e[2](span.x0, span.y)) * inv;
         const auto start = [&](const Plane<float>& pl) {
             return float(double(pl.base) + l1 * double(pl.d1) + l2 * double(pl.d2));
@@ -528,7 +640,7 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
             passed += shade<P>(
                 u, ps, in, r, x, cover, simd::clamp01(simd::fmadd(k, dx[0], at[0])), [&](FragmentIn<Lanes, V>& f) {
                     interpolate_varyings<P>(lp, lflat, f, [&](int i) { return simd::fmadd(k, dx[1 + i], at[1 + i]); });
-                });
+                }, ids, id);
         counts.passed += passed;
     });
 }
@@ -579,6 +691,10 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
     const bool perspective = draw.raster.interpolation == Interpolation::perspective;
     const bool ccw_front = draw.front_face == FrontFace::ccw;
     const PixelState ps = pixel_state(bt, draw.raster);
+    // Unblended, with the program's promise: visibility first.
+    const Visibility<V> vis = ps.blend == BlendMode::none && scanrast::detail::visibility_first<P>(u)
+                                  ? thread_visibility<V>(bt)
+                                  : Visibility<V>{};
     for (std::size_t n = 0; n < bin_size; ++n) {
         const std::uint32_t entry = bin[n];
         const TriRecord rec = binned(ch, draw.indices, entry);
@@ -591,6 +707,7 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
         t.provoking = int(rec.flags >> 2 & 3u);
         t.flat_mask = draw.program_flat;
         if (kind == record_folded) {
+            if (vis.pixels) shade_visible<P>(u, ps, bt, vis);  // drawn before it, shaded before it
             rasterize_folded<P>(u, ch.folds[rec.v[0]], t, draw.raster, ps, bt, counts);
             continue;
         }
@@ -602,8 +719,9 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
             const float* vary = s.varyings.data() + std::size_t(j) * std::size_t(V);
             for (int q = 0; q < V; ++q) t.v[k][q] = vary[q];
         }
-        rasterize<P>(u, t, draw.raster, ps, bt, counts);
+        rasterize<P>(u, t, draw.raster, ps, bt, counts, vis);
     }
+    if (vis.pixels) shade_visible<P>(u, ps, bt, vis);
 }
 
 template <class P> inline std::uint32_t vertex_stage(FastDraw& d, std::size_t begin, std::size_t end) {
