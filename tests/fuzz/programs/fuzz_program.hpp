@@ -1,11 +1,14 @@
 // The differential fuzz target's program (compiled per pass by
 // <scanrast/program_passes.hpp>: no include guard, no #include): a varying
 // of each qualifier, discard on a pattern both paths compute exactly (the
-// pixel centre's x, and the triangle's index), alpha from the uniforms.
+// pixel centre's x, and the triangle's index), alpha from the uniforms;
+// visibility first where it does not discard.
 struct FuzzProgram {
     using Uniforms = FuzzProgramUniforms;
     static constexpr scanrast::Qualifier varyings[] = {scanrast::Qualifier::smooth, scanrast::Qualifier::noperspective,
                                                        scanrast::Qualifier::flat};
+    // Without the discard pattern its unblended draws are drawn visibility first.
+    static bool visibility_first(const Uniforms& u) { return !u.discard; }
     template <class L>
     static void vertex(const Uniforms& u, const scanrast::VertexIn<L>& in, scanrast::VertexOut<L, 3>& out) {
         transform_point(u.mvp, in.position, out.position);
