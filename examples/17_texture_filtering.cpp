@@ -15,14 +15,9 @@
 
 #include "common.hpp"
 
-struct TexturedUniforms {
-    glm::mat4 mvp;
-    const scanrast::Texture* texture = nullptr;
-    scanrast::Sampler sampler;
-};
-
+// The library's unlit textured program (scanrast/programs/textured.hpp).
 #define SCANRAST_PROGRAM Textured
-#define SCANRAST_PROGRAM_FILE "programs/textured.hpp"
+#define SCANRAST_PROGRAM_FILE "scanrast/programs/textured.hpp"
 #include <scanrast/program_passes.hpp>
 
 using namespace gallery;
@@ -165,7 +160,7 @@ int main(int argc, char** argv) {
             Figure fig(3, 2, 256, 192), ref(3, 2, 256, 192);  // ref: the same drawn by Path::reference
             const glm::mat4 view = camera.view(), projection = camera.projection(fig.aspect());
             for (int i = 0; i < 6; ++i) {
-                TexturedUniforms u;
+                scanrast::TexturedUniforms u;
                 u.mvp = projection * view;
                 u.texture = panels[i].texture;
                 u.sampler = panels[i].sampler;

@@ -26,12 +26,6 @@ struct ProbeUniforms {
     bool visibility_first = false;    // Probe::visibility_first
     std::uint64_t* shaded = nullptr;  // fragments shaded (active lanes), one thread only
 };
-struct TexturedUniforms {
-    glm::mat4 mvp{1.0f};
-    const scanrast::Texture* texture = nullptr;
-    scanrast::Sampler sampler;
-    float scale = 1.0f;
-};
 
 #define SCANRAST_PROGRAM Varied
 #define SCANRAST_PROGRAM_FILE "programs/varied.hpp"
@@ -40,7 +34,7 @@ struct TexturedUniforms {
 #define SCANRAST_PROGRAM_FILE "programs/probe.hpp"
 #include <scanrast/program_passes.hpp>
 #define SCANRAST_PROGRAM Textured
-#define SCANRAST_PROGRAM_FILE "programs/textured.hpp"
+#define SCANRAST_PROGRAM_FILE "scanrast/programs/textured.hpp"  // the library's
 #include <scanrast/program_passes.hpp>
 
 using namespace scanrast;
@@ -599,6 +593,24 @@ TEST_CASE("texture sampling in a program: the fast path's lanes sample as the re
                 if (min == Filter::linear || min == Filter::nearest || min == Filter::linear_mipmap_linear)
                     CHECK(far_off * 500 <= covered);
             }
+    }
+}
+
+TEST_CASE("the library's textured program without a texture draws opaque black on both paths") {
+    Mesh m = quad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
+    m.texcoords = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    TexturedUniforms u;  // texture null
+    for (const Path path : {Path::reference, Path::fast}) {
+        CAPTURE(int(path));
+        Options o;
+        o.path = path;
+        Framebuffer fb(16, 16);
+        fb.clear({0.5f, 0.5f, 0.5f, 0.0f});
+        CHECK(draw(fb, m, u, o).fragments_passed == 256u);
+        int wrong = 0;
+        for (int y = 0; y < 16; ++y)
+            for (int x = 0; x < 16; ++x) wrong += fb.read(x, y) != glm::vec4(0, 0, 0, 1);
+        CHECK(wrong == 0);
     }
 }
 

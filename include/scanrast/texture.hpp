@@ -618,5 +618,16 @@ inline glm::vec4 sample_grad(const Texture& tex, const Sampler& s, glm::vec2 uv,
     return sum / n;
 }
 
+// The uniforms of the ready-made unlit textured program
+// (scanrast/programs/textured.hpp): the model-view-projection matrix, the
+// texture (it must outlive the draw) and its sampler, and a factor on the
+// mesh's texture coordinates.
+struct TexturedUniforms {
+    glm::mat4 mvp{1.0f};
+    const Texture* texture = nullptr;
+    Sampler sampler{};
+    float scale = 1.0f;
+};
+
 }  // namespace scanrast
 #endif  // SCANRAST_CXX20

@@ -28,13 +28,8 @@ struct FuzzProgramUniforms {
 #define SCANRAST_PROGRAM FuzzProgram
 #define SCANRAST_PROGRAM_FILE "programs/fuzz_program.hpp"
 #include <scanrast/program_passes.hpp>
-struct FuzzTexturedUniforms {
-    glm::mat4 mvp{1.0f};
-    const scanrast::Texture* texture = nullptr;
-    scanrast::Sampler sampler;
-};
-#define SCANRAST_PROGRAM FuzzTextured
-#define SCANRAST_PROGRAM_FILE "programs/fuzz_textured.hpp"
+#define SCANRAST_PROGRAM Textured
+#define SCANRAST_PROGRAM_FILE "scanrast/programs/textured.hpp"  // the library's
 #include <scanrast/program_passes.hpp>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -176,7 +171,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::vector<scanrast::Rgba8> texels(std::size_t(tw * th));
     for (scanrast::Rgba8& t : texels) t = {in.byte(), in.byte(), in.byte(), 255};
     const scanrast::Texture texture(tw, th, texels, {.mipmaps = in.flag()});
-    FuzzTexturedUniforms tu;
+    scanrast::TexturedUniforms tu;
     tu.mvp = u.mvp;
     tu.texture = &texture;
     scanrast::Sampler& sm = tu.sampler;
