@@ -24,7 +24,6 @@ inline constexpr std::size_t lit_together = 4;
 
 inline void shade_deferred(DeferredPixels& d, const VertexUniforms& u, const BandTarget& bt, bool perspective) {
     using simd::F;
-    using simd::I;
     using simd::M;
     constexpr int N = simd::width;
     constexpr std::size_t K = lit_together, groups = 8;  // a run: up to groups x K vectors
@@ -46,44 +45,28 @@ inline void shade_deferred(DeferredPixels& d, const VertexUniforms& u, const Ban
         }
         n = 0;
     };
-    for (int row = 0; row < bt.clip.y1 - bt.clip.y0; ++row) {
-        const std::size_t r = std::size_t(row);
-        if (d.lo[r] >= d.hi[r]) continue;
-        const int py = bt.clip.y0 + row;
-        std::int32_t* ids = d.row_ids(row);
-        std::uint32_t* colour = bt.colour + std::size_t(memory_row(bt.height, py)) * std::size_t(bt.width);
-        const int x0 = d.lo[r] / N * N, x1 = d.hi[r];
-        for (int x = x0; x < x1; x += N) {
-            const I id = I::load(ids + x);
-            const M pixels = id >= I::set1(0);
-            std::uint32_t left = pixels.bits();
-            if (!left) continue;
-            F num[DeferredTriangle::planes];
-            for (bool first = true; left; first = false) {
-                // The lanes of the triangle of the lowest lane left (read
-                // from memory, not from the vector: no store to forward).
-                const std::int32_t t = ids[x + std::countr_zero(left)];
-                const I ti = I::set1(t);
-                const M mine = (id >= ti) & (ti >= id);
-                left &= ~mine.bits();
-                const DeferredTriangle& tri = d.triangles[std::size_t(t)];
-                const F dx = F::ramp() + F::set1(float(x - tri.x)), dy = F::set1(float(py - tri.y));
-                SCANRAST_UNROLL
-                for (int k = 0; k < DeferredTriangle::planes; ++k) {
-                    const F a = simd::fmadd(dy, F::set1(tri.step_y[k]),
-                                            simd::fmadd(dx, F::set1(tri.step_x[k]), F::set1(tri.at[k])));
-                    num[k] = first ? a : simd::select(mine, a, num[k]);
-                }
+    F num[DeferredTriangle::planes];  // each vector's first triangle sets every lane
+    for (F& v : num) v = F::set1(0.0f);
+    visit_deferred(
+        d, bt,
+        [&](int py, int x, std::int32_t t, M mine, bool first) {
+            const DeferredTriangle& tri = d.triangles[std::size_t(t)];
+            const F dx = F::ramp() + F::set1(float(x - tri.x)), dy = F::set1(float(py - tri.y));
+            SCANRAST_UNROLL
+            for (int k = 0; k < DeferredTriangle::planes; ++k) {
+                const F a =
+                    simd::fmadd(dy, F::set1(tri.step_y[k]), simd::fmadd(dx, F::set1(tri.step_x[k]), F::set1(tri.at[k])));
+                num[k] = first ? a : simd::select(mine, a, num[k]);
             }
+        },
+        [&](int py, int x, M pixels) {
+            std::uint32_t* colour = bt.colour + std::size_t(memory_row(bt.height, py)) * std::size_t(bt.width);
             const F inv_q = perspective ? simd::rcp(num[0]) : F::set1(1.0f);
             pos[n / K][n % K] = {num[1] * inv_q, num[2] * inv_q, num[3] * inv_q};
             nrm[n / K][n % K] = {num[4] * inv_q, num[5] * inv_q, num[6] * inv_q};
             colour_at[n] = colour + x, pixels_at[n] = pixels, whole_at[n] = blend_whole_vectors && x + N <= bt.width;
             if (++n == groups * K) light();
-        }
-        std::fill(ids + x0, ids + x1, -1);
-        d.lo[r] = int(d.stride), d.hi[r] = 0;
-    }
+        });
     if (n) light();
     d.triangles.clear();
 }

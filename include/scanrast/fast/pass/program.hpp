@@ -356,6 +356,21 @@ SCANRAST_LANE_INLINE void store_fragment_colour(const PixelState& ps, std::byte*
     }
 }
 
+// The fragment function on lanes `active` from pixel x of a row at depth
+// z (`in`'s varyings and y set), its output starting as black, nothing
+// discarded.
+template <class P, int V>
+SCANRAST_LANE_INLINE void run_fragment(const typename P::Uniforms& u, FragmentIn<Lanes, V>& in, int x, F z, M active,
+                                       FragmentOut<Lanes>& out) {
+    in.active = active;
+    in.x = F::ramp() + F::set1(float(x) + 0.5f);
+    in.z = z;
+    SCANRAST_UNROLL
+    for (int i = 0; i < 4; ++i) out.colour[i] = F::set1(0.0f);
+    out.discard = M::first(0);
+    P::template fragment<Lanes>(u, in, out);
+}
+
 // The pixels of `cover` from pixel x of a row (fragment input `in`, its y
 // set): depth test at depth z, then the varyings (`interpolate(in)` sets
 // in.varying and in.inv_q, only where some pixel passed), the fragment
@@ -380,20 +395,12 @@ SCANRAST_LANE_INLINE unsigned shade(const typename P::Uniforms& u, const PixelSt
     }
     if (ids) {
         if (ps.depth_test && ps.depth_write) store_depth(r, x, z, pass, whole, stored);
-        const I mine = I::set1(id);  // padded rows: a whole vector always fits
-        (pass.all() ? mine : simd::as_int(simd::select(pass, simd::as_float(mine), simd::as_float(I::load(ids + x)))))
-            .store(ids + x);
+        store_ids(ids + x, id, pass);
         return unsigned(std::popcount(pass.bits()));
     }
     interpolate(in);
-    in.active = pass;
-    in.x = F::ramp() + F::set1(float(x) + 0.5f);
-    in.z = z;
     FragmentOut<Lanes> out;
-    SCANRAST_UNROLL
-    for (int i = 0; i < 4; ++i) out.colour[i] = F::set1(0.0f);
-    out.discard = M::first(0);
-    P::template fragment<Lanes>(u, in, out);
+    run_fragment<P>(u, in, x, z, pass, out);
     pass = pass & ~out.discard;
     if (!pass.any()) return 0;
     if (ps.depth_test && ps.depth_write) store_depth(r, x, z, pass, whole, stored);
@@ -457,61 +464,37 @@ template <class P, int V = varying_count_of<P>>
 inline void shade_visible(const typename P::Uniforms& u, const PixelState& ps, const BandTarget& bt,
                           const Visibility<V>& vis) {
     constexpr std::size_t S = scanrast::detail::slots(V);
-    DeferredPixels& d = *vis.pixels;
     const std::vector<VisibleTriangle<V>>& tris = *vis.triangles;
-    for (int row = 0; row < bt.clip.y1 - bt.clip.y0; ++row) {
-        const std::size_t rr = std::size_t(row);
-        if (d.lo[rr] >= d.hi[rr]) continue;
-        const int py = bt.clip.y0 + row;
-        std::int32_t* ids = d.row_ids(row);
-        const Rows r = rows_at(bt, memory_row(bt.height, py));
-        const int x0 = d.lo[rr] / N * N, x1 = d.hi[rr];
-        for (int x = x0; x < x1; x += N) {
-            const I id = I::load(ids + x);
-            const M pixels = id >= I::set1(0);
-            if (!pixels.any()) continue;
-            F colour[4] = {F::set1(0.0f), F::set1(0.0f), F::set1(0.0f), F::set1(0.0f)};
-            // The lanes left as a mask, not as bits in an integer: GCC 12 at
-            // -O1 may store such bits as 16 and reload them as 32 (kmovw).
-            M left = pixels;
-            for (bool first = true; left.any(); first = false) {
-                const std::int32_t ti = ids[x + std::countr_zero(left.bits())];
-                const M mine = (id >= I::set1(ti)) & (I::set1(ti) >= id);
-                left = left & ~mine;
-                const VisibleTriangle<V>& t = tris[std::size_t(ti)];
-                const ProgramPlanes<V>& p = t.planes;
-                const auto bary = [&](const EdgeFunction& e) {
-                    return simd::fmadd(F::ramp(), F::set1(float(double(e.a) * t.inv_area)),
-                                       F::set1(float(double(e(x, py)) * t.inv_area)));
-                };
-                const F l1 = bary(t.e1), l2 = bary(t.e2);
-                F flat[S];
-                SCANRAST_UNROLL
-                for (std::size_t k = 0; k < std::size_t(V); ++k) flat[k] = F::set1(p.flat[k]);
-                FragmentIn<Lanes, V> in;
-                in.front_facing = t.front_facing;
-                in.primitive = t.primitive;
-                in.gradients = &p.gradients;
-                interpolate_varyings<P>(p, flat, in, [&](int i) {
-                    return plane_at(broadcast(i == 0 ? p.q : p.v[i - 1]), l1, l2);
-                });
-                in.active = mine;
-                in.x = F::ramp() + F::set1(float(x) + 0.5f);
-                in.y = F::set1(float(py) + 0.5f);
-                in.z = simd::clamp01(plane_at(broadcast(p.z), l1, l2));
-                FragmentOut<Lanes> out;
-                SCANRAST_UNROLL
-                for (int i = 0; i < 4; ++i) out.colour[i] = F::set1(0.0f);
-                out.discard = M::first(0);
-                P::template fragment<Lanes>(u, in, out);
-                SCANRAST_UNROLL
-                for (int i = 0; i < 4; ++i) colour[i] = first ? out.colour[i] : simd::select(mine, out.colour[i], colour[i]);
-            }
-            store_fragment_colour(ps, r.colour, x, blend_whole_vectors && pixels.all(), colour, pixels);
-        }
-        std::fill(ids + x0, ids + x1, -1);
-        d.lo[rr] = int(d.stride), d.hi[rr] = 0;
-    }
+    F colour[4] = {F::set1(0.0f), F::set1(0.0f), F::set1(0.0f), F::set1(0.0f)};  // each vector's first triangle sets every lane
+    visit_deferred(
+        *vis.pixels, bt,
+        [&](int py, int x, std::int32_t ti, M mine, bool first) {
+            const VisibleTriangle<V>& t = tris[std::size_t(ti)];
+            const ProgramPlanes<V>& p = t.planes;
+            const auto bary = [&](const EdgeFunction& e) {
+                return simd::fmadd(F::ramp(), F::set1(float(double(e.a) * t.inv_area)),
+                                   F::set1(float(double(e(x, py)) * t.inv_area)));
+            };
+            const F l1 = bary(t.e1), l2 = bary(t.e2);
+            F flat[S];
+            SCANRAST_UNROLL
+            for (std::size_t k = 0; k < std::size_t(V); ++k) flat[k] = F::set1(p.flat[k]);
+            FragmentIn<Lanes, V> in;
+            in.front_facing = t.front_facing;
+            in.primitive = t.primitive;
+            in.gradients = &p.gradients;
+            interpolate_varyings<P>(p, flat, in,
+                                    [&](int i) { return plane_at(broadcast(i == 0 ? p.q : p.v[i - 1]), l1, l2); });
+            in.y = F::set1(float(py) + 0.5f);
+            FragmentOut<Lanes> out;
+            run_fragment<P>(u, in, x, simd::clamp01(plane_at(broadcast(p.z), l1, l2)), mine, out);
+            SCANRAST_UNROLL
+            for (int i = 0; i < 4; ++i) colour[i] = first ? out.colour[i] : simd::select(mine, out.colour[i], colour[i]);
+        },
+        [&](int py, int x, M pixels) {
+            store_fragment_colour(ps, rows_at(bt, memory_row(bt.height, py)).colour, x,
+                                  blend_whole_vectors && pixels.all(), colour, pixels);
+        });
     vis.triangles->clear();
 }
 

@@ -142,14 +142,57 @@ SCANRAST_LANE_INLINE simd::I colour_lanes(const LanePlanes& p, simd::F l1, simd:
     return rgba8_lanes(r, g, b);
 }
 
+// Visibility first: triangle `id` is what the pixels `pass` of the ids
+// from `at` show now (DeferredPixels' padded rows: a whole vector fits).
+SCANRAST_LANE_INLINE void store_ids(std::int32_t* at, std::int32_t id, simd::M pass) {
+    using simd::I;
+    const I mine = I::set1(id);
+    (pass.all() ? mine : simd::as_int(simd::select(pass, simd::as_float(mine), simd::as_float(I::load(at))))).store(at);
+}
+
+// Visibility first, second half, the visiting shared by per-pixel Phong
+// (shade_deferred) and programs (shade_visible): for each vector of `d`'s
+// rows that shows a pixel (from pixel x of window row py), first
+// `triangle(py, x, t, mine, first)` for each triangle t it shows (lowest
+// lane first; `mine` its lanes), then `vector(py, x, pixels)`. Then the
+// rows are emptied.
+template <class Each, class Vector>
+inline void visit_deferred(DeferredPixels& d, const BandTarget& bt, Each&& triangle, Vector&& vector) {
+    using simd::I;
+    using simd::M;
+    constexpr int N = simd::width;
+    for (int row = 0; row < bt.clip.y1 - bt.clip.y0; ++row) {
+        const std::size_t r = std::size_t(row);
+        if (d.lo[r] >= d.hi[r]) continue;
+        const int py = bt.clip.y0 + row;
+        std::int32_t* ids = d.row_ids(row);
+        const int x0 = d.lo[r] / N * N, x1 = d.hi[r];
+        for (int x = x0; x < x1; x += N) {
+            const I id = I::load(ids + x);
+            const M pixels = id >= I::set1(0);
+            if (!pixels.any()) continue;
+            // The lanes left as a mask, not as bits in an integer: GCC 12 at
+            // -O1 may store such bits as 16 and reload them as 32 (kmovw).
+            M left = pixels;
+            for (bool first = true; left.any(); first = false) {
+                // The lowest lane's triangle, read from memory (no store to forward).
+                const std::int32_t t = ids[x + std::countr_zero(left.bits())];
+                const M mine = (id >= I::set1(t)) & (I::set1(t) >= id);
+                left = left & ~mine;
+                triangle(py, x, t, mine, first);
+            }
+            vector(py, x, pixels);
+        }
+        std::fill(ids + x0, ids + x1, -1);
+        d.lo[r] = int(d.stride), d.hi[r] = 0;
+    }
+}
+
 // Per-pixel Phong, first half: the triangle p.id is what the pixels `pass`
 // from x of window row `py` show (see DeferredPixels); shade_deferred
 // (band.hpp) lights them.
 SCANRAST_LANE_INLINE void record_lanes(const LanePlanes& p, const BandTarget& bt, int x, int py, simd::M pass) {
-    using simd::I;
-    std::int32_t* at = p.deferred->row_ids(py - bt.clip.y0) + x;  // padded rows: a whole vector always fits
-    const I id = I::set1(p.id);
-    (pass.all() ? id : simd::as_int(simd::select(pass, simd::as_float(id), simd::as_float(I::load(at))))).store(at);
+    store_ids(p.deferred->row_ids(py - bt.clip.y0) + x, p.id, pass);
 }
 
 SCANRAST_LANE_INLINE simd::F depth_lanes(const LanePlanes& p, simd::F l1, simd::F l2) {
