@@ -44,11 +44,7 @@ ClipRoute clip_route(const Options& o, std::span<const ClipVertex> vertices, boo
         if (owned) return ClipRoute::reference;
     if (!owned || !std::is_same_v<Colour, Rgba8> || o.blend != BlendMode::none || !o.colour_mask.all())
         return ClipRoute::fast_program;
-    for (const ClipVertex& v : vertices)
-        if (!(v.colour.r >= 0.0f && v.colour.r <= 1.0f && v.colour.g >= 0.0f && v.colour.g <= 1.0f &&
-              v.colour.b >= 0.0f && v.colour.b <= 1.0f && v.colour.a == 1.0f))
-            return ClipRoute::fast_program;
-    return ClipRoute::fast;
+    return fast::colours_built_in(vertices) ? ClipRoute::fast : ClipRoute::fast_program;
 }
 
 }  // namespace detail

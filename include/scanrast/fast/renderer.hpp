@@ -525,12 +525,18 @@ inline Stats draw(Framebuffer& fb, const Mesh& mesh, const Pipeline& p) { return
 // them; the caller has checked the indices (or the vertex count). Colours must be in
 // [0, 1] with alpha 1: the fast path stores vertex colours clamped, where
 // the reference interpolates them as given.
+// Whether the built-in rasterizer takes these vertex colours: each channel
+// in [0, 1] (NaN is not), alpha exactly 1.
+inline bool colours_built_in(std::span<const ClipVertex> vertices) noexcept {
+    const auto unit = [](float c) { return c >= 0.0f && c <= 1.0f; };
+    for (const ClipVertex& v : vertices)
+        if (!(unit(v.colour.r) && unit(v.colour.g) && unit(v.colour.b) && v.colour.a == 1.0f)) return false;
+    return true;
+}
 inline Stats draw_clip(Framebuffer& fb, std::span<const ClipVertex> vertices, std::span<const std::uint32_t> indices,
                        bool triangle_list, const Options& o) {
-    for (const ClipVertex& v : vertices)
-        if (!(v.colour.r >= 0.0f && v.colour.r <= 1.0f && v.colour.g >= 0.0f && v.colour.g <= 1.0f &&
-              v.colour.b >= 0.0f && v.colour.b <= 1.0f && v.colour.a == 1.0f))
-            throw error(
+    if (!colours_built_in(vertices))
+        throw error(
                 "Path::fast takes vertex colours in [0, 1] with alpha 1; set Options::path to "
                 "Path::reference for others");
     if (vertices.size() > UINT32_MAX)
