@@ -8,30 +8,28 @@
 
 #include "common.hpp"
 
-struct ToonUniforms {
+// What both programs' vertex stage and outline read (programs/toon.hpp).
+struct OutlinedUniforms {
     glm::mat4 mvp, model;
     glm::mat3 normal_matrix;
-    glm::vec3 eye, light;  // world space; light: the unit direction towards it
-    glm::vec3 base;        // the colour of the top band
-    int bands = 4;
+    glm::vec3 eye, light;        // world space; light: the unit direction towards it
     float outline_width = 2.0f;  // pixels
     glm::vec3 ink;               // the outline's colour
 };
-struct GoochUniforms {
-    glm::mat4 mvp, model;
-    glm::mat3 normal_matrix;
-    glm::vec3 eye, light;
+struct ToonUniforms : OutlinedUniforms {
+    glm::vec3 base;  // the colour of the top band
+    int bands = 4;
+};
+struct GoochUniforms : OutlinedUniforms {
     glm::vec3 kd;            // the object's diffuse colour
     glm::vec3 blue, yellow;  // k_blue = (0, 0, b), k_yellow = (y, y, 0)
     float alpha, beta;       // how much of k_d the cool and the warm tone take
-    float outline_width = 2.0f;
-    glm::vec3 ink;
 };
 
 #define SCANRAST_PROGRAM Toon
 #define SCANRAST_PROGRAM_FILE "programs/toon.hpp"
 #include <scanrast/program_passes.hpp>
-#define SCANRAST_PROGRAM Gooch
+#define SCANRAST_PROGRAM Gooch  // after Toon: it uses Toon's vertex function and outline
 #define SCANRAST_PROGRAM_FILE "programs/gooch.hpp"
 #include <scanrast/program_passes.hpp>
 

@@ -1,7 +1,8 @@
 // The Gooch shading program of example 15 (Gooch, Gooch, Shirley and Cohen,
 // "A Non-Photorealistic Lighting Model for Automatic Technical
 // Illustration", 1998), compiled once per SIMD pass: no include guard, no
-// #include (the example defines GoochUniforms before it).
+// #include (the example defines GoochUniforms before it, and the toon
+// program, whose vertex function and outline this one uses).
 //
 // Tone instead of brightness: k_cool = k_blue + alpha k_d and
 // k_warm = k_yellow + beta k_d, blended by t = (1 + l.n) / 2, warm toward
@@ -14,15 +15,7 @@ struct Gooch {
 
     template <class L>
     static void vertex(const Uniforms& u, const scanrast::VertexIn<L>& in, scanrast::VertexOut<L, 4>& out) {
-        using F = typename L::F;
-        transform_point(u.mvp, in.position, out.position);
-        const typename L::V3 p = transform_point3(u.model, in.position);
-        const typename L::V3 n = normalize(transform_vector(u.normal_matrix, in.normal));
-        const typename L::V3 eye{F::set1(u.eye.x), F::set1(u.eye.y), F::set1(u.eye.z)};
-        out.varying[0] = n.x;
-        out.varying[1] = n.y;
-        out.varying[2] = n.z;
-        out.varying[3] = dot(n, normalize(eye - p));
+        Toon::vertex(u, in, out);  // the normal and n.v, as the toon program's
     }
 
     template <class L>
@@ -32,10 +25,7 @@ struct Gooch {
         const typename L::V3 l{F::set1(u.light.x), F::set1(u.light.y), F::set1(u.light.z)};
         const F t = (F::set1(1.0f) + dot(n, l)) * F::set1(0.5f);  // 1 facing the light, 0 facing away
 
-        // The toon program's outline: where n.v / fwidth(n.v) < outline_width.
-        const F facing = in.varying[3];
-        const F fwidth = max(abs(ddx(in, 3)) + abs(ddy(in, 3)), F::set1(1e-12f));
-        const typename L::M edge = facing < F::set1(u.outline_width) * fwidth;
+        const typename L::M edge = Toon::outline(u, in);  // where n.v / fwidth(n.v) < outline_width
 
         for (int c = 0; c < 3; ++c) {
             const float cool = u.blue[c] + u.alpha * u.kd[c], warm = u.yellow[c] + u.beta * u.kd[c];

@@ -7,14 +7,14 @@
 // fragment function can take its screen-space derivatives.
 // Fragment: Lambert's max(n.l, 0) quantised to `bands` flat tones, and the
 // outline where n.v, extrapolated linearly, reaches 0 within
-// `outline_width` pixels.
+// `outline_width` pixels (outline(), which the Gooch program uses too).
 struct Toon {
     using Uniforms = ToonUniforms;
     static constexpr scanrast::Qualifier varyings[] = {scanrast::Qualifier::smooth, scanrast::Qualifier::smooth,
                                                        scanrast::Qualifier::smooth, scanrast::Qualifier::smooth};
 
     template <class L>
-    static void vertex(const Uniforms& u, const scanrast::VertexIn<L>& in, scanrast::VertexOut<L, 4>& out) {
+    static void vertex(const OutlinedUniforms& u, const scanrast::VertexIn<L>& in, scanrast::VertexOut<L, 4>& out) {
         using F = typename L::F;
         transform_point(u.mvp, in.position, out.position);
         const typename L::V3 p = transform_point3(u.model, in.position);
@@ -37,18 +37,23 @@ struct Toon {
         const F level = min(floor(max(dot(n, l), F::set1(0.0f)) * bands), bands - F::set1(1.0f));
         const F shade = (level + F::set1(1.0f)) / bands;
 
-        // The contour is where n.v = 0. Its first-order distance in pixels is
-        // n.v / fwidth(n.v), fwidth = |ddx| + |ddy| (GLSL's): n.v changes fast
-        // per pixel only where the surface turns away, so the band below
-        // outline_width is an outline of about constant width on screen (on
-        // a smooth silhouette n.v grows as the square root of the distance,
-        // so the estimate is twice the distance: width 5, about 3 pixels).
-        // ddx and ddy are exact, from the varying's interpolation plane.
-        const F facing = in.varying[3];
-        const F fwidth = max(abs(ddx(in, 3)) + abs(ddy(in, 3)), F::set1(1e-12f));
-        const typename L::M edge = facing < F::set1(u.outline_width) * fwidth;
-
+        const typename L::M edge = outline(u, in);
         for (int c = 0; c < 3; ++c) out.colour[c] = select(edge, F::set1(u.ink[c]), F::set1(u.base[c]) * shade);
         out.colour[3] = F::set1(1.0f);
+    }
+
+    // The contour is where n.v = 0. Its first-order distance in pixels is
+    // n.v / fwidth(n.v), fwidth = |ddx| + |ddy| (GLSL's): n.v changes fast
+    // per pixel only where the surface turns away, so the band below
+    // outline_width is an outline of about constant width on screen (on a
+    // smooth silhouette n.v grows as the square root of the distance, so the
+    // estimate is twice the distance: width 5, about 3 pixels). ddx and ddy
+    // are exact, from the varying's interpolation plane.
+    template <class L>
+    static typename L::M outline(const OutlinedUniforms& u, const scanrast::FragmentIn<L, 4>& in) {
+        using F = typename L::F;
+        const F facing = in.varying[3];
+        const F fwidth = max(abs(ddx(in, 3)) + abs(ddy(in, 3)), F::set1(1e-12f));
+        return facing < F::set1(u.outline_width) * fwidth;
     }
 };
