@@ -505,21 +505,11 @@ template <class P, int V = varying_count_of<P>>
 inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const RasterState& s, const PixelState& state,
                       const BandTarget& bt, ShadeCounts& counts, const Visibility<V>& vis = {}) {
     constexpr std::size_t S = scanrast::detail::slots(V);
-    EdgeFunction e[3];
-    SCANRAST_UNROLL
-    for (int i = 0; i < 3; ++i) {
-        const int a = (i + 1) % 3, b = (i + 2) % 3;
-        e[i] = edge_function(t.x[a], t.y[a], t.x[b], t.y[b]);
-    }
-    const std::int64_t area = e[0](0, 0) + e[1](0, 0) + e[2](0, 0);
-    if (area <= 0) return;
-    const std::int64_t xmin = std::min(t.x[0], std::min(t.x[1], t.x[2])),
-                       xmax = std::max(t.x[0], std::max(t.x[1], t.x[2]));
-    const std::int64_t ymin = std::min(t.y[0], std::min(t.y[1], t.y[2])),
-                       ymax = std::max(t.y[0], std::max(t.y[1], t.y[2]));
-    const PixelRect box = intersect(
-        {int(first_pixel(xmin)), int(first_pixel(ymin)), int(end_pixel(xmax)), int(end_pixel(ymax))}, bt.clip);
-    if (box.empty()) return;
+    const EdgeSetup setup = edge_setup(t.x, t.y, bt.clip);
+    const EdgeFunction(&e)[3] = setup.e;
+    const std::int64_t area = setup.area;
+    const PixelRect box = setup.box;
+    if (area <= 0 || box.empty()) return;
     ProgramPlanes<V> p;
     program_planes<P>(t, e, area, s, p);
     F flat[S];
@@ -536,7 +526,7 @@ inline void rasterize(const typename P::Uniforms& u, const Triangle& t, const Ra
         vis.pixels->touch(py - bt.clip.y0, x0, x1);
         return vis.pixels->row_ids(py - bt.clip.y0);
     };
-    if (xmax - xmin <= small_triangle_extent && ymax - ymin <= small_triangle_extent) {
+    if (setup.small()) {
         const PixelState ps = state;
         const F inv_area = F::set1(float(1.0 / double(area)));
         const Plane<F> z = broadcast(p.z), q = broadcast(p.q);

@@ -553,6 +553,36 @@ SCANRAST_LANE_INLINE std::int32_t record_deferred(const FastTriangle& t, const E
     return std::int32_t(deferred->triangles.size() - 1);
 }
 
+// A triangle's set-up in a band, as both rasterizers (this one and the
+// programs', program.hpp) begin: the edge functions (edge i from vertex
+// i + 1 to i + 2), twice the signed area, the bounds in subpixels and the
+// pixel box within `clip`.
+struct EdgeSetup {
+    EdgeFunction e[3];
+    std::int64_t area;
+    std::int64_t xmin, xmax, ymin, ymax;
+    PixelRect box;
+    // Every edge value inside the box fits int32: pixels tested in lanes.
+    bool small() const noexcept {
+        return xmax - xmin <= small_triangle_extent && ymax - ymin <= small_triangle_extent;
+    }
+};
+SCANRAST_LANE_INLINE EdgeSetup edge_setup(const std::int64_t (&x)[3], const std::int64_t (&y)[3], const PixelRect& clip) {
+    EdgeSetup t;
+    SCANRAST_UNROLL
+    for (int i = 0; i < 3; ++i) {
+        const int a = (i + 1) % 3, b = (i + 2) % 3;
+        t.e[i] = edge_function(x[a], y[a], x[b], y[b]);
+    }
+    t.area = t.e[0](0, 0) + t.e[1](0, 0) + t.e[2](0, 0);
+    // Not std::minmax of a list: in a large translation unit GCC calls it out of line.
+    t.xmin = std::min(x[0], std::min(x[1], x[2])), t.xmax = std::max(x[0], std::max(x[1], x[2]));
+    t.ymin = std::min(y[0], std::min(y[1], y[2])), t.ymax = std::max(y[0], std::max(y[1], y[2]));
+    t.box = intersect({int(first_pixel(t.xmin)), int(first_pixel(t.ymin)), int(end_pixel(t.xmax)), int(end_pixel(t.ymax))},
+                      clip);
+    return t;
+}
+
 template <DepthFunc Func>
 ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, const float provoking[3],
                                 const BandTarget& bt, DeferredPixels* deferred) {
@@ -561,22 +591,12 @@ ShadeCounts rasterize_band_impl(const FastTriangle& t, const RasterState& s, con
     using simd::M;
     constexpr int N = simd::width;
     ShadeCounts counts;
-    EdgeFunction e[3];
-    SCANRAST_UNROLL
-    for (int i = 0; i < 3; ++i) {
-        const int a = (i + 1) % 3, b = (i + 2) % 3;
-        e[i] = edge_function(t.x[a], t.y[a], t.x[b], t.y[b]);
-    }
-    const std::int64_t area = e[0](0, 0) + e[1](0, 0) + e[2](0, 0);
-    // Not std::minmax of a list: in a large translation unit GCC calls it out of line.
-    const std::int64_t xmin = std::min(t.x[0], std::min(t.x[1], t.x[2])),
-                       xmax = std::max(t.x[0], std::max(t.x[1], t.x[2]));
-    const std::int64_t ymin = std::min(t.y[0], std::min(t.y[1], t.y[2])),
-                       ymax = std::max(t.y[0], std::max(t.y[1], t.y[2]));
-    const PixelRect box = intersect(
-        {int(first_pixel(xmin)), int(first_pixel(ymin)), int(end_pixel(xmax)), int(end_pixel(ymax))}, bt.clip);
+    const EdgeSetup setup = edge_setup(t.x, t.y, bt.clip);
+    const EdgeFunction(&e)[3] = setup.e;
+    const std::int64_t area = setup.area;
+    const PixelRect box = setup.box;
     if (box.empty()) return counts;
-    if (xmax - xmin <= small_triangle_extent && ymax - ymin <= small_triangle_extent) {
+    if (setup.small()) {
         // Every edge value inside the box fits in int32: test pixels in lanes.
         std::int32_t step_x[3], step_y[3];
         std::int32_t row0[3];
