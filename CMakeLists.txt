@@ -209,6 +209,21 @@ if(SCANRAST_BUILD_TESTS OR SCANRAST_BUILD_EXAMPLES OR SCANRAST_BUILD_TOOLS OR SC
         $<$<NOT:$<BOOL:$<TARGET_PROPERTY:SCANRAST_EVERY_PASS>>>:SCANRAST_DISPATCH_SKIP_16>)
     endif()
   endif()
+
+  # The fast path's own code (every pass of its rasterizers and built-in
+  # programs) compiled once, in scanrast_fast_path, for all of scanrast's
+  # own targets, which are built with SCANRAST_EXTERN_FAST_PATH (see
+  # include/scanrast/fast/targets.hpp): a test that draws compiles in a third
+  # of the time. A target with SCANRAST_INLINE_FAST_PATH compiles it itself,
+  # as a consumer does by default: the libFuzzer targets (their coverage
+  # instrumentation must reach it), the header checks, and the tests that
+  # call one pass's lane functions or compile every pass.
+  add_library(scanrast_fast_path STATIC EXCLUDE_FROM_ALL "${PROJECT_SOURCE_DIR}/cmake/fast_path_instance.cpp")
+  target_link_libraries(scanrast_fast_path PUBLIC scanrast::scanrast PRIVATE scanrast_warnings)
+  set_target_properties(scanrast_fast_path PROPERTIES SCANRAST_INLINE_FAST_PATH ON SCANRAST_SCALAR_PASS ON)
+  set(_scanrast_shared_fast_path $<NOT:$<BOOL:$<TARGET_PROPERTY:SCANRAST_INLINE_FAST_PATH>>>)
+  target_compile_definitions(scanrast_warnings INTERFACE $<${_scanrast_shared_fast_path}:SCANRAST_EXTERN_FAST_PATH=1>)
+  target_link_libraries(scanrast_warnings INTERFACE $<${_scanrast_shared_fast_path}:scanrast_fast_path>)
 endif()
 
 # ---------------------------------------------------------------------------

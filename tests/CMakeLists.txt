@@ -54,7 +54,7 @@ if(TARGET model_test)
   target_link_libraries(model_test PRIVATE nlohmann_json::nlohmann_json)
 endif()
 # Every pass compiles here, those this machine cannot run included.
-set_target_properties(fast_dispatch_test PROPERTIES SCANRAST_EVERY_PASS ON)
+set_target_properties(fast_dispatch_test PROPERTIES SCANRAST_EVERY_PASS ON SCANRAST_INLINE_FAST_PATH ON)
 
 # ---------------------------------------------------------------------------
 # The lane tests (fast_lanes_test, rules_test) call one pass's lane functions
@@ -88,6 +88,7 @@ foreach(_lane_test IN ITEMS fast_lanes_test rules_test)
     target_include_directories(${_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
     target_link_libraries(${_name} PRIVATE scanrast::scanrast scanrast_warnings scanrast_doctest_main doctest::doctest)
     target_compile_options(${_name} PRIVATE ${_flags})
+    set_target_properties(${_name} PROPERTIES SCANRAST_INLINE_FAST_PATH ON)  # one pass, its own flags
     add_test(NAME ${_name} COMMAND ${_name} WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
     set_tests_properties(${_name} PROPERTIES LABELS "unit")
   endforeach()
@@ -142,6 +143,7 @@ if(SCANRAST_HEADER_CHECKS AND (_core_checks OR _io_checks))
     add_library(scanrast_header_check OBJECT ${_core_checks})
     target_link_libraries(scanrast_header_check PRIVATE scanrast::scanrast scanrast_warnings)
     target_compile_options(scanrast_header_check PRIVATE ${_no_optimisation})
+    set_target_properties(scanrast_header_check PROPERTIES SCANRAST_INLINE_FAST_PATH ON)  # as consumers include them
   else()
     add_custom_target(scanrast_header_check ALL)
   endif()
@@ -150,6 +152,7 @@ if(SCANRAST_HEADER_CHECKS AND (_core_checks OR _io_checks))
     target_link_libraries(scanrast_header_check_io PRIVATE
       scanrast::io scanrast_warnings)
     target_compile_options(scanrast_header_check_io PRIVATE ${_no_optimisation})
+    set_target_properties(scanrast_header_check_io PROPERTIES SCANRAST_INLINE_FAST_PATH ON)
     add_dependencies(scanrast_header_check scanrast_header_check_io)
   endif()
   add_test(NAME header_self_contained

@@ -37,29 +37,53 @@
 #define SCANRAST_PROGRAM_REFERENCE_PASS avx512
 #endif
 
-template <>
-struct scanrast::detail::ProgramTable<scanrast_programs::SCANRAST_PROGRAM_REFERENCE_PASS::SCANRAST_PROGRAM::Uniforms> {
-    static const ProgramKernels* for_width(int width) noexcept {
-#if SCANRAST_PASS_BUILT_16
-        if (width == 16) return &scanrast::fast::avx512::program_kernels<scanrast_programs::avx512::SCANRAST_PROGRAM>;
+// The program's key: its Uniforms type (the built-in programs name theirs,
+// SCANRAST_BUILTIN_PROGRAM_UNIFORMS, from fast/dispatch.hpp).
+#if defined(SCANRAST_BUILTIN_PROGRAM_UNIFORMS)
+#define SCANRAST_PROGRAM_KEY SCANRAST_BUILTIN_PROGRAM_UNIFORMS
+#define SCANRAST_PROGRAM_TABLE_EXTERN SCANRAST_FAST_PATH_EXTERN
+#define SCANRAST_PROGRAM_TABLE_LINKAGE SCANRAST_FAST_PATH_LINKAGE
+#else
+#define SCANRAST_PROGRAM_KEY scanrast_programs::SCANRAST_PROGRAM_REFERENCE_PASS::SCANRAST_PROGRAM::Uniforms
+#define SCANRAST_PROGRAM_TABLE_EXTERN 0
+#define SCANRAST_PROGRAM_TABLE_LINKAGE inline
 #endif
-#if SCANRAST_PASS_BUILT_8
-        if (width == 8) return &scanrast::fast::avx2::program_kernels<scanrast_programs::avx2::SCANRAST_PROGRAM>;
-#endif
-#if SCANRAST_PASS_BUILT_4
-        if (width == 4) return &scanrast::fast::sse2::program_kernels<scanrast_programs::sse2::SCANRAST_PROGRAM>;
-#endif
-#if SCANRAST_PASS_BUILT_1
-        if (width == 1) return &scanrast::fast::scalar::program_kernels<scanrast_programs::scalar::SCANRAST_PROGRAM>;
-#endif
-        return nullptr;
-    }
-    static const ProgramKernels& reference() noexcept {
-        return scanrast::fast::SCANRAST_PROGRAM_REFERENCE_PASS::program_kernels<
-            scanrast_programs::SCANRAST_PROGRAM_REFERENCE_PASS::SCANRAST_PROGRAM>;
-    }
+
+template <> struct scanrast::detail::ProgramTable<SCANRAST_PROGRAM_KEY> {
+    static const ProgramKernels* for_width(int width) noexcept;
+    static const ProgramKernels& reference() noexcept;
 };
 
+// A built-in program under SCANRAST_EXTERN_FAST_PATH: defined in the unit
+// with SCANRAST_FAST_PATH_INSTANCE only (fast/targets.hpp).
+#if !SCANRAST_PROGRAM_TABLE_EXTERN
+SCANRAST_PROGRAM_TABLE_LINKAGE const scanrast::detail::ProgramKernels*
+scanrast::detail::ProgramTable<SCANRAST_PROGRAM_KEY>::for_width(int width) noexcept {
+#if SCANRAST_PASS_BUILT_16
+    if (width == 16) return &scanrast::fast::avx512::program_kernels<scanrast_programs::avx512::SCANRAST_PROGRAM>;
+#endif
+#if SCANRAST_PASS_BUILT_8
+    if (width == 8) return &scanrast::fast::avx2::program_kernels<scanrast_programs::avx2::SCANRAST_PROGRAM>;
+#endif
+#if SCANRAST_PASS_BUILT_4
+    if (width == 4) return &scanrast::fast::sse2::program_kernels<scanrast_programs::sse2::SCANRAST_PROGRAM>;
+#endif
+#if SCANRAST_PASS_BUILT_1
+    if (width == 1) return &scanrast::fast::scalar::program_kernels<scanrast_programs::scalar::SCANRAST_PROGRAM>;
+#endif
+    return nullptr;
+}
+SCANRAST_PROGRAM_TABLE_LINKAGE const scanrast::detail::ProgramKernels&
+scanrast::detail::ProgramTable<SCANRAST_PROGRAM_KEY>::reference() noexcept {
+    return scanrast::fast::SCANRAST_PROGRAM_REFERENCE_PASS::program_kernels<
+        scanrast_programs::SCANRAST_PROGRAM_REFERENCE_PASS::SCANRAST_PROGRAM>;
+}
+#endif
+
+#undef SCANRAST_PROGRAM_KEY
+#undef SCANRAST_PROGRAM_TABLE_EXTERN
+#undef SCANRAST_PROGRAM_TABLE_LINKAGE
+#undef SCANRAST_BUILTIN_PROGRAM_UNIFORMS
 #undef SCANRAST_PROGRAM_REFERENCE_PASS
 #undef SCANRAST_PROGRAM
 #undef SCANRAST_PROGRAM_FILE

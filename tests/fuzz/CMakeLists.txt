@@ -58,6 +58,7 @@ foreach(name IN LISTS SCANRAST_FUZZ_TARGETS)
     target_link_libraries(fuzz_${name} PRIVATE ${_fuzz_library_${name}} scanrast_warnings)
     target_include_directories(fuzz_${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
     target_compile_options(fuzz_${name} PRIVATE ${_fuzz_sanitizers})
+    set_target_properties(fuzz_${name} PROPERTIES SCANRAST_INLINE_FAST_PATH ON)  # instrumented for coverage too
     target_link_options(fuzz_${name} PRIVATE ${_fuzz_sanitizers})
     set(found "${CMAKE_CURRENT_BINARY_DIR}/corpus/${name}")
     set(artifacts "${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name}")

@@ -59,8 +59,14 @@ namespace native = sse2;
 namespace native = scalar;
 #endif
 
-// The pass of `width` if this program has it, else null.
-inline const Kernels* compiled_kernels(int width) noexcept {
+// The pass of `width` if this program has it, else null. With
+// SCANRAST_EXTERN_FAST_PATH, compiled in the unit with
+// SCANRAST_FAST_PATH_INSTANCE only (fast/targets.hpp): nothing else here
+// refers to the passes' built-in code, so this unit does not compile it.
+#if SCANRAST_FAST_PATH_EXTERN
+const Kernels* compiled_kernels(int width) noexcept;
+#else
+SCANRAST_FAST_PATH_LINKAGE const Kernels* compiled_kernels(int width) noexcept {
     switch (width) {
 #if SCANRAST_PASS_BUILT_16
         case 16: return &avx512::kernels;
@@ -77,6 +83,7 @@ inline const Kernels* compiled_kernels(int width) noexcept {
         default: return nullptr;
     }
 }
+#endif
 
 // Why the pass of `width` cannot run here, or "" when it can.
 inline std::string kernels_problem(int width) {
@@ -178,14 +185,17 @@ inline void set_simd_width(int width) {
 // flat shading is Options', not a program of its own.
 #define SCANRAST_PROGRAM ClipColour
 #define SCANRAST_PROGRAM_FILE "../../programs/clip_colour.hpp"  // from fast/pass/program_user.hpp
+#define SCANRAST_BUILTIN_PROGRAM_UNIFORMS scanrast::detail::ClipColourUniforms
 #include "../program_passes.hpp"
 // The built-in lighting as programs, for the targets and states its own
 // rasterizers do not draw.
 #define SCANRAST_PROGRAM Gouraud
 #define SCANRAST_PROGRAM_FILE "../../programs/gouraud.hpp"
+#define SCANRAST_BUILTIN_PROGRAM_UNIFORMS scanrast::detail::GouraudUniforms
 #include "../program_passes.hpp"
 #define SCANRAST_PROGRAM Phong
 #define SCANRAST_PROGRAM_FILE "../../programs/phong.hpp"
+#define SCANRAST_BUILTIN_PROGRAM_UNIFORMS scanrast::detail::PhongUniforms
 #include "../program_passes.hpp"
 
 #endif  // SCANRAST_CXX20

@@ -25,6 +25,17 @@
 //                              programs that never run on such CPUs).
 //   SCANRAST_DISPATCH_SCALAR=1 also compile the scalar pass (for tests: on
 //                              x86-64 it is never the widest a CPU runs).
+//   SCANRAST_EXTERN_FAST_PATH=1
+//                              the fast path's own code (its rasterizers and
+//                              built-in programs, every pass: about 40 s of
+//                              a GCC -O2 compile) is not compiled here but in
+//                              the one translation unit of the program that
+//                              also defines SCANRAST_FAST_PATH_INSTANCE=1.
+//                              For programs with many translation units that
+//                              draw; every unit must define it alike (and
+//                              the same passes). User programs
+//                              (program_passes.hpp) are compiled where they
+//                              are included, as without it.
 
 #include "../detail/config.hpp"
 #if SCANRAST_CXX20
@@ -103,6 +114,20 @@
 #define SCANRAST_PASS_BUILT_8 (SCANRAST_STATIC_WIDTH == 8)
 #define SCANRAST_PASS_BUILT_4 (SCANRAST_STATIC_WIDTH == 4)
 #define SCANRAST_PASS_BUILT_1 (SCANRAST_STATIC_WIDTH == 1)
+#endif
+
+// SCANRAST_FAST_PATH_EXTERN: this unit only declares the fast path's own
+// entry points; SCANRAST_FAST_PATH_LINKAGE: how the unit that compiles
+// them defines them (inline in every unit, or once).
+#if defined(SCANRAST_FAST_PATH_INSTANCE) && SCANRAST_FAST_PATH_INSTANCE
+#define SCANRAST_FAST_PATH_EXTERN 0
+#define SCANRAST_FAST_PATH_LINKAGE
+#elif defined(SCANRAST_EXTERN_FAST_PATH) && SCANRAST_EXTERN_FAST_PATH
+#define SCANRAST_FAST_PATH_EXTERN 1
+#define SCANRAST_FAST_PATH_LINKAGE
+#else
+#define SCANRAST_FAST_PATH_EXTERN 0
+#define SCANRAST_FAST_PATH_LINKAGE inline
 #endif
 
 // Every pass's intrinsics are declared before the first target region:

@@ -29,4 +29,7 @@ else()
   target_link_libraries(scanrast_consumer PRIVATE scanrast::scanrast)
   set(consumer scanrast_consumer)
 endif()
+# One pass only (SCANRAST_DISPATCH=0, see scanrast/fast/targets.hpp), for a third of the compile: these
+# projects check how scanrast is found and linked; strict/ compiles every pass, as a default build does.
+target_compile_definitions(${consumer} PRIVATE SCANRAST_DISPATCH=0)
 set_target_properties(${consumer} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "$<1:${CMAKE_BINARY_DIR}/bin>")
