@@ -27,9 +27,10 @@ if(CONSUMER_IO)
 else()
   add_executable(scanrast_consumer main.cpp)
   target_link_libraries(scanrast_consumer PRIVATE scanrast::scanrast)
+  # One pass only (SCANRAST_DISPATCH=0, see scanrast/fast/targets.hpp), for a third of the compile: this one
+  # checks how scanrast is fetched and linked; scanrast_consumer_io checks that a default build runs the
+  # CPU's widest pass.
+  target_compile_definitions(scanrast_consumer PRIVATE SCANRAST_DISPATCH=0)
   set(consumer scanrast_consumer)
 endif()
-# One pass only (SCANRAST_DISPATCH=0, see scanrast/fast/targets.hpp), for a third of the compile: these
-# projects check how scanrast is found and linked; strict/ compiles every pass, as a default build does.
-target_compile_definitions(${consumer} PRIVATE SCANRAST_DISPATCH=0)
 set_target_properties(${consumer} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "$<1:${CMAKE_BINARY_DIR}/bin>")
