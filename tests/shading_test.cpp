@@ -282,3 +282,44 @@ TEST_CASE("Shading::phong without lighting draws the interpolated vertex colours
     draw(b, tri, p);
     CHECK(std::equal(a.colour_pixels().begin(), a.colour_pixels().end(), b.colour_pixels().begin()));
 }
+
+// Tiny triangles lit per pixel: with AVX-512 they are drawn 16 at a time
+// (the group rasterizer, which records each pixel's triangle instead of a
+// colour); at every width the coverage is the reference's exactly and the
+// colours agree within 1/255. Two overlapping dense spheres, so that runs of
+// tiny triangles hide each other, with depth less and lequal.
+TEST_CASE("Shading::phong on tiny triangles (the group rasterizer, lit per pixel): as the reference") {
+    const Mesh dense = uv_sphere(96, 192);  // at 160 x 120, triangles of a pixel or two
+    for (const DepthFunc func : {DepthFunc::less, DepthFunc::lequal}) {
+        CAPTURE(int(func));
+        Framebuffer fast(160, 120), ref(160, 120);
+        Stats sf, sr;
+        for (Framebuffer* fb : {&fast, &ref}) {
+            fb->clear({0.1f, 0.1f, 0.1f, 1.0f}, 1.0f);
+            Pipeline p;
+            p.view = glm::lookAt(glm::vec3(0.0f, 0.0f, 4.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+            p.projection = glm::perspective(glm::radians(40.0f), 160.0f / 120.0f, 0.5f, 10.0f);
+            p.lights = mixed_lights();
+            p.material = shiny();
+            p.options.shading = Shading::phong;
+            p.options.depth_func = func;
+            p.options.path = fb == &fast ? Path::fast : Path::reference;
+            Stats& s = fb == &fast ? sf : sr;
+            for (const float dx : {-0.4f, 0.4f}) {
+                p.model = glm::translate(glm::mat4(1.0f), glm::vec3(dx, 0.1f * dx, 0.0f));
+                s += draw(*fb, dense, p);
+            }
+        }
+        CHECK(sf.fragments_passed == sr.fragments_passed);
+        int worst = 0, coverage = 0;
+        for (int y = 0; y < 120; ++y)
+            for (int x = 0; x < 160; ++x) {
+                const Rgba8 a = fast.colour(x, y), b = ref.colour(x, y);
+                worst = std::max({worst, std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
+                coverage += (fast.depth(x, y) < 1.0f) != (ref.depth(x, y) < 1.0f);
+            }
+        CHECK(coverage == 0);
+        CHECK(worst <= 1);
+        CHECK(sf.fragments_passed > 10000);  // both spheres drawn
+    }
+}

@@ -96,7 +96,7 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
                 for (int k = 0; k < 3; ++k) prefetch(mesh_vertices + v[k]);
             }
         }
-        if (group_rasterizer && !lit && (bin[i] & record_tiny)) {
+        if (group_rasterizer && (bin[i] & record_tiny)) {
             // A run of tiny triangles: drawn 16 lanes at a time, a lane per
             // 4 x 4 part of a box.
             TriangleGroup group;
@@ -113,15 +113,17 @@ inline void draw_band(const TriChunk& ch, std::size_t band, const BandTarget& bt
                         for (int k = 0; k < 3; ++k) group.index[k][group.n] = r.v[k];
                         group.slot[group.n] = r.flags >> 2 & 3u;
                         group.part[group.n] = std::uint32_t(px | py << 1);
+                        group.record[group.n] = std::uint32_t(n);
                         ++group.n;
                     }
             }
             if (group.n >= min_group) {
                 for (int j = group.n; j < group_size; ++j) {
                     for (int k = 0; k < 3; ++k) group.index[k][j] = group.index[k][0];
-                    group.slot[j] = group.slot[0], group.part[j] = 0;
+                    group.slot[j] = group.slot[0], group.part[j] = 0, group.record[j] = 0;
                 }
-                rasterize_group(mesh_vertices, group, draw.raster, bt, counts);
+                rasterize_group(mesh_vertices, group, draw.raster, bt, counts, deferred,
+                                lit ? draw.vertices.eye.data() : nullptr);
                 i += n - 1;
                 continue;
             }

@@ -1,6 +1,6 @@
 // The fast path's group rasterizer, for AVX-512 with conflict detection:
-// consecutive tiny triangles of a band (boxes of at most 8 x 8 pixels,
-// unlit) drawn 16 lanes at a time. Setup and coverage take one lane per
+// consecutive tiny triangles of a band (boxes of at most 8 x 8 pixels)
+// drawn 16 lanes at a time. Setup and coverage take one lane per
 // 4 x 4 part of a box; the covered pixels are then listed lane by lane (so
 // triangle by triangle, in submission order) and shaded 16 fragments per
 // vector, whatever triangle each comes from. A dense mesh's triangles cover a pixel or two each, so
@@ -43,6 +43,7 @@ struct TriangleGroup {
     alignas(64) std::uint32_t index[3][group_size];
     alignas(64) std::uint32_t slot[group_size];
     alignas(64) std::uint32_t part[group_size];
+    alignas(64) std::uint32_t record[group_size];  // which of the group's triangles (0, 1, ...) the lane's is
     int n = 0;
 };
 
@@ -54,9 +55,12 @@ struct TriangleGroup {
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
-template <DepthFunc Func>
+// Lit per pixel (Lit, `deferred` and `eye` set): the passing fragments'
+// triangles are recorded in `deferred` (as record_lanes does), with their
+// planes (deferred_triangle), instead of a colour stored.
+template <DepthFunc Func, bool Lit>
 inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& group, const RasterState& s,
-                            const BandTarget& bt, ShadeCounts& counts) {
+                            const BandTarget& bt, ShadeCounts& counts, DeferredPixels* deferred, const EyeVertex* eye) {
     using simd::F;
     using simd::I;
     using simd::M;
@@ -113,8 +117,39 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
         _mm512_castps256_ps512(
             _mm512_cvtpd_ps(_mm512_div_pd(ones, _mm512_cvtepi32_pd(_mm512_castsi512_si256(area.v))))),
         _mm512_cvtpd_ps(_mm512_div_pd(ones, _mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(area.v, 1)))), 1)};
-    const bool flat = s.shading == Shading::flat, perspective = s.interpolation == Interpolation::perspective;
+    const bool flat = !Lit && s.shading == Shading::flat, perspective = s.interpolation == Interpolation::perspective;
     const ColourPlanes<F> planes = colour_planes(z, q, r, g, b, perspective);
+    // Lit: each triangle with a covered pixel gets its planes and an id
+    // (id_of, per lane), in submission order; the rows its lanes cover are
+    // touched.
+    alignas(64) std::int32_t id_of[group_size] = {};
+    if constexpr (Lit) {
+        alignas(64) std::int32_t lx0[group_size], lx1[group_size], ly0[group_size], ly1[group_size];
+        x0.store(lx0), x1.store(lx1), y0.store(ly0), y1.store(ly1);
+        bool covered[group_size] = {};
+        for (int t = 0; t < group.n; ++t)
+            if (mask_of[t]) covered[group.record[t]] = true;
+        std::int32_t id = -1;
+        for (int t = 0; t < group.n; ++t) {
+            if ((t == 0 || group.record[t] != group.record[t - 1]) && covered[group.record[t]]) {
+                FastTriangle ft;
+                for (int k = 0; k < 3; ++k) {
+                    const std::uint32_t j = group.index[k][t];
+                    const PackedVertex& pv = vertices[j];
+                    const EyeVertex& ev = eye[j];
+                    ft.x[k] = pv.x, ft.y[k] = pv.y, ft.inv_w[k] = pv.inv_w;
+                    float* v = ft.eye[k];
+                    v[0] = 1.0f, v[1] = ev.px, v[2] = ev.py, v[3] = ev.pz, v[4] = ev.nx, v[5] = ev.ny, v[6] = ev.nz;
+                    v[7] = 0.0f;
+                }
+                const EdgeSetup setup = edge_setup(ft.x, ft.y, bt.clip);
+                id = record_deferred(ft, setup.e, setup.area, s, deferred);
+            }
+            id_of[t] = id;
+            if (mask_of[t])
+                for (int py = ly0[t]; py < ly1[t]; ++py) deferred->touch(py - bt.clip.y0, lx0[t], lx1[t]);
+        }
+    }
     F flat_rgb[3];
     if (flat) {
         const I slot = I::load(reinterpret_cast<const std::int32_t*>(group.slot));
@@ -139,8 +174,9 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
             return plane_at({of_f(p.base), of_f(p.d1), of_f(p.d2)}, l1, l2);
         };
         const F zf = simd::clamp01(at_lanes(planes.z));
-        F rf, gf, bf;
-        if (flat) {
+        F rf = F::set1(0.0f), gf = rf, bf = rf;
+        if (Lit) {
+        } else if (flat) {
             rf = of_f(flat_rgb[0]), gf = of_f(flat_rgb[1]), bf = of_f(flat_rgb[2]);
         } else if (perspective) {
             const F inv_q = simd::rcp(at_lanes(planes.q));
@@ -148,9 +184,16 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
         } else {
             rf = at_lanes(planes.r), gf = at_lanes(planes.g), bf = at_lanes(planes.b);
         }
-        const I rgba = rgba8_lanes(rf, gf, bf);
+        const I rgba = Lit ? I::set1(0) : rgba8_lanes(rf, gf, bf);
         // Pixel addresses (a framebuffer has at most 2^28 pixels).
         const I at = memory_row(I::set1(bt.height), of_i(y0) + ly) * I::set1(bt.width) + of_i(x0) + lx;
+        // Lit: the fragments' triangle ids and where they go in the band's id rows.
+        I ids = I::set1(0), id_at = I::set1(0);
+        if constexpr (Lit) {
+            ids = of_i(I::load(id_of));
+            id_at = (of_i(y0) + ly - I::set1(bt.clip.y0)) * I::set1(std::int32_t(deferred->stride)) +
+                    I::set1(DeferredPixels::max_lanes) + of_i(x0) + lx;
+        }
         // Lanes with an earlier lane at the same pixel wait for it: rounds.
         const __m512i conflicts = _mm512_maskz_conflict_epi32(valid.m, at.v);
         for (auto remaining = valid.m; remaining != 0;) {
@@ -162,7 +205,10 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
                 pass = pass & depth_pass<Func>(zf, stored, s.depth_func);
                 if (s.depth_write) _mm512_mask_i32scatter_ps(bt.depth, pass.m, at.v, zf.v, 4);
             }
-            _mm512_mask_i32scatter_epi32(bt.colour, pass.m, at.v, rgba.v, 4);
+            if constexpr (Lit)
+                _mm512_mask_i32scatter_epi32(deferred->id.data(), pass.m, id_at.v, ids.v, 4);
+            else
+                _mm512_mask_i32scatter_epi32(bt.colour, pass.m, at.v, rgba.v, 4);
             passed += unsigned(std::popcount(pass.bits()));
             remaining = __mmask16(remaining & ~ready);
         }
@@ -170,17 +216,25 @@ inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& g
     counts.passed += passed;
 }
 
-// rasterize_group for the state's depth function.
+// rasterize_group for the state's depth function; lit per pixel where
+// `deferred` is not null (`eye`: the draw's eye-space vertices).
 inline void rasterize_group(const PackedVertex* vertices, const TriangleGroup& group, const RasterState& s,
-                            const BandTarget& bt, ShadeCounts& counts) {
-    with_depth_func(s, [&](auto func) { rasterize_group<decltype(func)::value>(vertices, group, s, bt, counts); });
+                            const BandTarget& bt, ShadeCounts& counts, DeferredPixels* deferred = nullptr,
+                            const EyeVertex* eye = nullptr) {
+    with_depth_func(s, [&](auto func) {
+        if (deferred)
+            rasterize_group<decltype(func)::value, true>(vertices, group, s, bt, counts, deferred, eye);
+        else
+            rasterize_group<decltype(func)::value, false>(vertices, group, s, bt, counts, nullptr, nullptr);
+    });
 }
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
 #else
 inline void rasterize_group(const PackedVertex*, const TriangleGroup&, const RasterState&, const BandTarget&,
-                            ShadeCounts&) {}  // never called: group_rasterizer is false
+                            ShadeCounts&, DeferredPixels* = nullptr, const EyeVertex* = nullptr) {
+}  // never called: group_rasterizer is false
 #endif
 
 }  // namespace scanrast::fast::SCANRAST_PASS_NS

@@ -465,7 +465,8 @@ inline void shade_visible(const typename P::Uniforms& u, const PixelState& ps, c
                           const Visibility<V>& vis) {
     constexpr std::size_t S = scanrast::detail::slots(V);
     const std::vector<VisibleTriangle<V>>& tris = *vis.triangles;
-    F colour[4] = {F::set1(0.0f), F::set1(0.0f), F::set1(0.0f), F::set1(0.0f)};  // each vector's first triangle sets every lane
+    // Each vector's first triangle sets every lane.
+    F colour[4] = {F::set1(0.0f), F::set1(0.0f), F::set1(0.0f), F::set1(0.0f)};
     visit_deferred(
         *vis.pixels, bt,
         [&](int py, int x, std::int32_t ti, M mine, bool first) {
@@ -489,7 +490,8 @@ inline void shade_visible(const typename P::Uniforms& u, const PixelState& ps, c
             FragmentOut<Lanes> out;
             run_fragment<P>(u, in, x, simd::clamp01(plane_at(broadcast(p.z), l1, l2)), mine, out);
             SCANRAST_UNROLL
-            for (int i = 0; i < 4; ++i) colour[i] = first ? out.colour[i] : simd::select(mine, out.colour[i], colour[i]);
+            for (int i = 0; i < 4; ++i)
+                colour[i] = first ? out.colour[i] : simd::select(mine, out.colour[i], colour[i]);
         },
         [&](int py, int x, M pixels) {
             store_fragment_colour(ps, rows_at(bt, memory_row(bt.height, py)).colour, x,
